@@ -23,6 +23,47 @@ from typing import Any
 
 from lecturekit.errors import EdgeCostError, HeuristicError, InvalidInputError, NodeNotFoundError
 
+
+class MoveTable:
+    """Every move of a graph or grid, in the form the searches' inner loops read.
+
+    The moves out of node number ``u`` are ``(u + d, cost) for d, cost in
+    moves[kind[u]]``: each move is stored as an *offset* ``d`` from ``u``'s
+    number.  On a grid the offset of "one row up" is the same for every cell,
+    so one tuple of moves serves all cells with the same open moves and
+    ``kind[u]`` is a byte saying which; a graph numbers its nodes 0, 1, 2, ...
+    and keeps one tuple per node (``kind[u] = u``).  Reading the table is a
+    lookup and an addition, where calling ``neighbors(u)`` would build a list
+    per expansion -- the difference is most of a search's time on a big grid.
+
+    A grid's numbers are its flat indices; a graph's are positions in
+    ``names``.  ``number``/``index`` convert between the two, ``node(u)`` is
+    the node a number stands for (a grid cell as ``(row, col)``).
+    """
+
+    __slots__ = ("kind", "moves", "node", "names", "_ids")
+
+    def __init__(self, kind, moves, node, names: list | None = None) -> None:
+        self.kind = kind
+        self.moves = moves
+        self.node = node
+        self.names = names  # None: the numbers are the space's own indices
+        self._ids = None if names is None else {n: k for k, n in enumerate(names)}
+
+    def number(self, i):
+        """The number of the space's index ``i``."""
+        return i if self._ids is None else self._ids[i]
+
+    def index(self, u):
+        """The space's index of number ``u``."""
+        return u if self.names is None else self.names[u]
+
+    def cost(self, u, v) -> float:
+        """The cost of the move ``u -> v`` (numbers)."""
+        d = v - u
+        return next(c for e, c in self.moves[self.kind[u]] if e == d)
+
+
 __all__ = ["Graph"]
 
 Node = Hashable
@@ -61,6 +102,7 @@ class Graph:
         self._pred: dict[Node, dict[Node, float]] = {}
         self.positions: dict[Node, tuple[float, float]] = {}
         self.heuristic: dict[Node, float] = {}
+        self._table: MoveTable | None = None  # made on first search; edits reset it
 
     # ------------------------------------------------------------------ building
     @classmethod
@@ -152,6 +194,7 @@ class Graph:
         if n not in self._succ:
             self._succ[n] = {}
             self._pred[n] = {}
+            self._table = None
 
     def add_edge(self, u: Node, v: Node, cost: float = 1.0) -> None:
         """Add the edge ``u -> v`` (and ``v -> u`` when undirected) with ``cost``.
@@ -169,6 +212,7 @@ class Graph:
         if not self.directed:
             self._succ[v][u] = w
             self._pred[u][v] = w
+        self._table = None
 
     def set_positions(self, positions: Mapping[Node, tuple[float, float]]) -> None:
         """Attach drawing positions ``node -> (x, y)``."""
@@ -266,6 +310,16 @@ class Graph:
 
     def node(self, i: Node) -> Node:
         return i
+
+    def move_table(self) -> MoveTable:
+        """The graph's edges as a :class:`MoveTable` (numbered in insertion order)."""
+        if self._table is None:
+            names = list(self._succ)
+            ids = {n: k for k, n in enumerate(names)}
+            moves = [tuple((ids[v] - k, w) for v, w in self._succ[n].items())
+                     for k, n in enumerate(names)]
+            self._table = MoveTable(range(len(names)), moves, names.__getitem__, names)
+        return self._table
 
     def adjacent(self, u: Node):
         """Edges out of ``u`` with their current cost, ``inf`` included (for replanners)."""

@@ -38,6 +38,7 @@ from collections.abc import Callable, Iterable, Sequence
 import numpy as np
 
 from lecturekit.errors import BlockedCellError, HeuristicError, InvalidInputError, NodeNotFoundError
+from lecturekit.graphs import MoveTable
 
 __all__ = ["GridMap", "HEURISTICS", "SQRT2"]
 
@@ -241,6 +242,16 @@ class GridMap:
 
     predecessors = neighbors  # moves are symmetric
 
+    def move_table(self) -> MoveTable:
+        """The grid's moves as a :class:`~lecturekit.graphs.MoveTable`.
+
+        A cell's number is its flat index; ``kind[i]`` is its bit pattern of
+        open moves (``_mask``), and ``moves[bits]`` the ``(offset, cost)``
+        pairs of that pattern -- 16 (or 256) tuples shared by every grid of
+        this width.  Nothing is copied: the table sees later ``set_blocked``.
+        """
+        return MoveTable(self._mask, _move_table(self._w, self.connectivity), self.node)
+
     def _mask_at(self, i: int) -> int:
         """The moves open to flat index ``i`` as bits, N E S W NE SE SW NW = 1, 2, 4, ... 128.
 
@@ -400,16 +411,17 @@ class GridMap:
 
 
 # ---------------------------------------------------------------------- speed-ups
-def _move_table(orth, diag, connectivity: int, closed: float | None = None) -> tuple:
+@functools.lru_cache(maxsize=64)
+def _move_table(w: int, connectivity: int, closed: float | None = None) -> tuple:
     """For each bit pattern of open moves (see ``GridMap._mask_at``), its
     ``(offset, cost)`` pairs in neighbour order: N, E, S, W, NE, SE, SW, NW.
 
-    ``closed=None`` leaves the closed moves out; otherwise they are listed
-    too, with this cost.
+    ``w`` is the padded width.  ``closed=None`` leaves the closed moves out;
+    otherwise they are listed too, with this cost.
     """
-    moves = [(d, 1.0) for d in orth]
+    moves = [(-w, 1.0), (1, 1.0), (w, 1.0), (-1, 1.0)]
     if connectivity == 8:
-        moves += [(d, SQRT2) for d, _, _ in diag]
+        moves += [(-w + 1, SQRT2), (w + 1, SQRT2), (w - 1, SQRT2), (-w - 1, SQRT2)]
     return tuple(
         tuple((d, c) if bits >> k & 1 else (d, closed)
               for k, (d, c) in enumerate(moves) if closed is not None or bits >> k & 1)
@@ -424,9 +436,7 @@ def _movers(w: int, connectivity: int, closed: float | None = None) -> tuple:
     Made once per (padded width, connectivity, closed) and shared by every
     grid of that width; ``closed`` as in :func:`_move_table`.
     """
-    orth = (-w, 1, w, -1)
-    diag = ((-w + 1, -w, 1), (w + 1, w, 1), (w - 1, w, -1), (-w - 1, -w, -1))
-    return tuple(_mover(moves) for moves in _move_table(orth, diag, connectivity, closed))
+    return tuple(_mover(moves) for moves in _move_table(w, connectivity, closed))
 
 
 def _mover(moves: tuple) -> Callable[[int], list]:

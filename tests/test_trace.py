@@ -10,6 +10,7 @@ from lecturekit import GridMap, examples
 from lecturekit.search import Trace, astar, bfs, dfs, dijkstra
 from lecturekit.search.astar import _heuristic_for
 from lecturekit.search.bestfirst import best_first
+from lecturekit.search.result import numbered, numbered_h
 from lecturekit.search.uninformed import uninformed
 
 
@@ -50,7 +51,7 @@ class SnapshotTrace(Trace):
 
 
 def assert_replay_matches(trace, space):
-    node = space.node
+    node = space.move_table().node  # the live containers hold the move table's numbers
     bounds = trace.bounds
     for k in range(trace.n_steps + 1):
         snap = trace.snaps[bounds[k + 1] - 1]  # after the last event of step k
@@ -68,9 +69,10 @@ def assert_replay_matches(trace, space):
 
 
 def run_best_first(space, s, t, heuristic, algorithm):
-    rec = SnapshotTrace(algorithm, space.node)
-    h = _heuristic_for(space, t, heuristic) if heuristic is not None else (lambda i: 0.0)
-    found, g, parent, expanded = best_first(space, space.index(s), space.index(t), h, rec)
+    h = _heuristic_for(space, t, heuristic) if heuristic is not None else None
+    table, s, t = numbered(space, space.index(s), space.index(t))
+    rec = SnapshotTrace(algorithm, table.node)
+    found, g, parent, expanded = best_first(table, s, t, numbered_h(table, h), rec)
     return rec, found, g, expanded
 
 
@@ -93,8 +95,9 @@ def test_replay_of_random_graph_searches(case):
         rec, *_ = run_best_first(g, s, t, heur, algorithm)
         assert_replay_matches(rec, g)
     for lifo, name in ((False, "bfs"), (True, "dfs")):
-        rec = SnapshotTrace(name, g.node)
-        uninformed(g, s, t, lifo, rec)
+        table, s_num, t_num = numbered(g, s, t)
+        rec = SnapshotTrace(name, table.node)
+        uninformed(table, s_num, t_num, lifo, rec)
         assert_replay_matches(rec, g)
 
 

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from lecturekit.errors import HeuristicError
 from lecturekit.search.bestfirst import best_first
 from lecturekit.search.dijkstra import dijkstra
-from lecturekit.search.result import SearchResult, finish, prepare
+from lecturekit.search.result import SearchResult, finish, numbered, numbered_h, prepare
 from lecturekit.search.trace import Trace
 
 __all__ = ["astar", "check_heuristic", "HeuristicReport", "HeuristicWarning"]
@@ -119,9 +119,10 @@ def astar(space, start, goal, heuristic=None, *, trace: bool = False,
         report = check_heuristic(space, goal, heuristic)
         if not report.admissible or not report.consistent:
             warnings.warn(HeuristicWarning(report.summary()), stacklevel=2)
-    rec = Trace("astar", space.node, space.node_label, start, goal) if trace else None
-    found, g, parent, expanded = best_first(space, s, t, h, rec)
-    return finish("astar", space, start, goal, s, t, found, g, parent, expanded, rec)
+    table, s, t = numbered(space, s, t)
+    rec = Trace("astar", table.node, space.node_label, start, goal) if trace else None
+    found, g, parent, expanded = best_first(table, s, t, numbered_h(table, h), rec)
+    return finish("astar", space, table, start, goal, s, t, found, g, parent, expanded, rec)
 
 
 @dataclass

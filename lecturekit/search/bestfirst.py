@@ -21,21 +21,22 @@ from itertools import count
 INF = math.inf
 
 
-def best_first(space, start, goal, h, trace=None):
+def best_first(table, start, goal, h=None, trace=None):
     """Search from ``start`` until ``goal`` is expanded (or OPEN is empty).
 
-    ``start``/``goal`` are the space's internal indices, ``h`` a function of
-    one; ``goal=None`` expands everything reachable.  Returns
+    ``table`` is the space's :class:`~lecturekit.graphs.MoveTable`,
+    ``start``/``goal`` its numbers and ``h`` a function of one (``None``: h = 0,
+    Dijkstra); ``goal=None`` expands everything reachable.  Returns
     ``(found, g, parent, expanded)``.
     """
-    neighbors = space.neighbors
+    kind, moves = table.kind, table.moves
     push, pop = heappush, heappop  # (local names are found faster in the loop)
     g = {start: 0.0}
     parent = {start: None}
     closed: set = set()
     expanded: list = []
     tie = count()
-    h_start = h(start)
+    h_start = h(start) if h else 0.0
     open_heap = [(h_start, -0.0, next(tie), start)]
     emit = None
     if trace is not None:
@@ -54,17 +55,18 @@ def best_first(space, start, goal, h, trace=None):
         closed.add(u)
         expanded.append(u)
         if emit:
-            emit(("expand", u, g_u, h(u), parent[u], None))
+            emit(("expand", u, g_u, h(u) if h else 0.0, parent[u], None))
         if u == goal:
             found = True
             break
-        for v, cost in neighbors(u):
+        for d, cost in moves[kind[u]]:  # u's moves: to u + d, at this cost (see MoveTable)
+            v = u + d
             g_new = g_u + cost
             g_old = g.get(v, INF)
             if g_new < g_old:  # a better way to v: record it, (re)insert v in OPEN
                 g[v] = g_new
                 parent[v] = u
-                h_v = h(v)
+                h_v = h(v) if h else 0.0
                 push(open_heap, (g_new + h_v, -g_new, next(tie), v))
                 if v in closed:  # only with an inconsistent heuristic: reopen v
                     closed.discard(v)

@@ -19,14 +19,10 @@ from dataclasses import dataclass, field
 
 from lecturekit.errors import InvalidInputError
 from lecturekit.search.bestfirst import best_first
-from lecturekit.search.result import SearchResult, finish, prepare
+from lecturekit.search.result import SearchResult, finish, numbered, prepare
 from lecturekit.search.trace import Trace
 
 __all__ = ["dijkstra", "dijkstra_table", "DijkstraTable", "TableRow"]
-
-
-def _zero(_node) -> float:
-    return 0.0
 
 
 def dijkstra(space, start, goal=None, *, trace: bool = False) -> SearchResult:
@@ -49,9 +45,10 @@ def dijkstra(space, start, goal=None, *, trace: bool = False) -> SearchResult:
     (['A', 'C', 'D', 'F'], 5.0, ['A', 'C', 'B', 'D', 'E', 'F'])
     """
     start, goal, s, t = prepare(space, start, goal, "dijkstra", need_goal=False)
-    rec = Trace("dijkstra", space.node, space.node_label, start, goal) if trace else None
-    found, g, parent, expanded = best_first(space, s, t, _zero, rec)
-    return finish("dijkstra", space, start, goal, s, t, found, g, parent, expanded, rec)
+    table, s, t = numbered(space, s, t)
+    rec = Trace("dijkstra", table.node, space.node_label, start, goal) if trace else None
+    found, g, parent, expanded = best_first(table, s, t, None, rec)  # h = 0
+    return finish("dijkstra", space, table, start, goal, s, t, found, g, parent, expanded, rec)
 
 
 # ---------------------------------------------------------------------- the table method

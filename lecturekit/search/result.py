@@ -80,7 +80,8 @@ class SearchResult:
     @property
     def g(self) -> dict:
         node = self._space.node
-        return self._decoded("g", lambda: {node(k): v for k, v in self._g_idx.items()})
+        g_idx = self._g_idx() if callable(self._g_idx) else self._g_idx  # (BFS/DFS: worked out now)
+        return self._decoded("g", lambda: {node(k): v for k, v in g_idx.items()})
 
     def __repr__(self) -> str:
         label = self._space.node_label
@@ -127,14 +128,76 @@ def prepare(space, start, goal, algorithm: str, *, need_goal: bool = True,
     return start, goal, s, t
 
 
-def finish(algorithm: str, space, start, goal, s, t, found, g, parent, expanded,
+def numbered(space, s, t):
+    """The space's move table, and ``s``/``t`` (space indices) as its numbers."""
+    table = space.move_table()
+    return table, table.number(s), (None if t is None else table.number(t))
+
+
+def numbered_h(table, h):
+    """``h`` (a function of the space's indices) as a function of the table's numbers."""
+    if h is None or table.names is None:
+        return h
+    names = table.names
+    return lambda u: h(names[u])
+
+
+def tree_sums(parent: dict, step, zero=0.0) -> dict:
+    """For every node of a search tree, the sum of ``step(p, v)`` over the
+    tree's edges from the root to it (with ``step`` = edge cost: its g; with
+    ``step`` = 1 and ``zero=0``: its depth)."""
+    total: dict = {}
+    for v, p in parent.items():
+        chain = []
+        while v not in total:  # climb to a node whose sum is known (or the root)
+            if p is None:
+                total[v] = zero
+                break
+            chain.append(v)
+            v, p = p, parent[p]
+        for x in reversed(chain):
+            total[x] = total[parent[x]] + step(parent[x], x)
+    return total
+
+
+def finish(algorithm: str, space, table, start, goal, s, t, found, g, parent, expanded,
            trace, extra=None) -> SearchResult:
-    """Package the bookkeeping of a search as a :class:`SearchResult`."""
+    """Package the bookkeeping of a search as a :class:`SearchResult`.
+
+    ``s``, ``t`` and the keys of ``g``/``parent`` are numbers of ``table``
+    (the space's :class:`~lecturekit.graphs.MoveTable`); ``g=None`` (BFS,
+    DFS) means each node's g is the cost of its tree path, worked out only
+    if asked for.
+    """
     if found:
         path = walk_back(parent, t)
-        cost = g[t]
+        cost = g[t] if g is not None else _path_cost(table, path)
     else:
         path, cost = [], math.inf
+    if g is None:
+        def g(tree=parent):
+            return _renumber(table, tree_sums(tree, table.cost))
+    else:
+        g = _renumber(table, g)
+    if table.names is not None:  # a graph: back from numbers to its nodes
+        names = table.names
+        path = [names[u] for u in path]
+        expanded = [names[u] for u in expanded]
+        parent = {names[v]: (None if p is None else names[p]) for v, p in parent.items()}
     return SearchResult(algorithm, space, start, goal, found=found, path_idx=path, cost=cost,
                         expanded_idx=expanded, parent_idx=parent, g_idx=g, trace=trace,
                         extra=extra)
+
+
+def _path_cost(table, path: list) -> float:
+    cost = 0.0
+    for u, v in zip(path, path[1:]):
+        cost += table.cost(u, v)
+    return cost
+
+
+def _renumber(table, values: dict) -> dict:
+    if table.names is None:
+        return values
+    names = table.names
+    return {names[u]: x for u, x in values.items()}

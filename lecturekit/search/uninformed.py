@@ -19,78 +19,83 @@ from collections import deque
 import numpy as np
 
 from lecturekit.errors import InvalidInputError
-from lecturekit.search.result import SearchResult, finish, prepare
+from lecturekit.search.result import SearchResult, finish, numbered, prepare, tree_sums
 from lecturekit.search.trace import Trace
 
 __all__ = ["bfs", "dfs", "wavefront"]
 
 
-def uninformed(space, start, goal, lifo: bool, trace=None):
+def uninformed(table, start, goal, lifo: bool, trace=None):
     """The shared loop of BFS (``lifo=False``) and DFS (``lifo=True``).
 
-    Returns ``(found, g, parent, expanded, depth)``; ``g`` is the cost along
-    the tree the search built, ``depth`` its number of edges.
+    ``table`` is the space's :class:`~lecturekit.graphs.MoveTable`, ``start``
+    and ``goal`` its numbers.  Returns ``(found, parent, expanded)``.  The
+    search itself needs only the back-pointers; a node's cost and depth along
+    the tree follow from them (:func:`tree_sums`), and are kept during the
+    search only when a trace is recorded, for its table.
     """
-    neighbors = space.neighbors
+    kind, moves = table.kind, table.moves
     frontier = deque([start])
     take = frontier.pop if lifo else frontier.popleft
+    push = frontier.append
     parent = {start: None}
-    g = {start: 0.0}
-    depth = {start: 0}
-    closed: set = set()
     expanded: list = []
+    closed = set() if lifo else expanded  # (BFS expands a node only once: no set needed)
     emit = None
     if trace is not None:
         emit = trace.emitter()
+        g, depth = {start: 0.0}, {start: 0}
         trace.attach(g=g, parent=parent, closed=closed, expanded=expanded, frontier=frontier,
                      depth=depth)
         emit(("push", start, 0.0, None, None, 0))
     # BFS never re-adds a node it has seen (one with a parent); DFS re-adds one
     # still waiting (the newer entry, deeper in the branch, is the one it will
     # take), so it skips only the closed ones
-    skip = closed if lifo else parent
-    push = frontier.append
+    seen = closed if lifo else parent
     found = False
 
     while frontier:
         u = take()
-        if u in closed:  # DFS only: an older entry of a node already expanded
-            if emit:
-                emit(("stale", u, g[u], None, None, None))
-            continue
-        closed.add(u)
+        if lifo:
+            if u in closed:  # an older entry of a node already expanded
+                if emit:
+                    emit(("stale", u, g[u], None, None, None))
+                continue
+            closed.add(u)
         expanded.append(u)
         if emit:
-            emit(("expand", u, g[u], None, parent[u], depth[u]))
+            g_u, depth_v = g[u], depth[u] + 1
+            emit(("expand", u, g_u, None, parent[u], depth_v - 1))
         if u == goal:
             found = True
             break
-        nbrs = neighbors(u)
+        out = moves[kind[u]]  # u's moves: to u + d, at this cost (see MoveTable)
         if lifo:
-            nbrs = reversed(list(nbrs))  # so the first neighbour ends on top of the stack
-        g_u, depth_v = g[u], depth[u] + 1
-        for v, cost in nbrs:
-            if v in skip:
-                if emit:
-                    emit(("keep", v, g_u + cost, None, u, g[v]))
+            out = reversed(out)  # so the first neighbour ends on top of the stack
+        for d, cost in out:
+            v = u + d
+            if v in seen:
+                if emit:  # (no costs: BFS and DFS never compare them)
+                    emit(("keep", v, None, None, u, None))
                 continue
             parent[v] = u
-            g[v] = g_u + cost
-            depth[v] = depth_v
             push(v)
             if emit:
-                emit(("push", v, g[v], None, u, depth_v))
+                g[v] = g_new = g_u + cost
+                depth[v] = depth_v
+                emit(("push", v, g_new, None, u, depth_v))
 
     if emit:
         emit(("done", goal if found else None, g[goal] if found else None, None, None, None))
-    return found, g, parent, expanded, depth
+    return found, parent, expanded
 
 
 def _run(name: str, space, start, goal, lifo: bool, trace: bool):
     start, goal, s, t = prepare(space, start, goal, name, need_goal=False, check_costs=False)
-    rec = Trace(name, space.node, space.node_label, start, goal) if trace else None
-    found, g, parent, expanded, depth = uninformed(space, s, t, lifo, rec)
-    return finish(name, space, start, goal, s, t, found, g, parent, expanded, rec)
+    table, s, t = numbered(space, s, t)
+    rec = Trace(name, table.node, space.node_label, start, goal) if trace else None
+    found, parent, expanded = uninformed(table, s, t, lifo, rec)
+    return finish(name, space, table, start, goal, s, t, found, None, parent, expanded, rec)
 
 
 def bfs(space, start, goal=None, *, trace: bool = False):
@@ -164,7 +169,8 @@ def wavefront(grid, start, goal, *, trace: bool = False):
         )
     start, goal, s, t = prepare(grid, start, goal, "wavefront", check_costs=False)
     rec = Trace("wavefront", grid.node, grid.node_label, goal, None) if trace else None
-    _, g, parent, expanded, depth = uninformed(grid, t, None, False, rec)
+    _, parent, expanded = uninformed(grid.move_table(), t, None, False, rec)
+    depth = tree_sums(parent, lambda u, v: 1, zero=0)
     numbers = np.where(grid.occupancy, 1, 0).astype(int)
     for i, d in depth.items():
         numbers[grid.node(i)] = d + 2
