@@ -256,10 +256,13 @@ class GridMap:
         """The moves open to flat index ``i`` as bits, N E S W NE SE SW NW = 1, 2, 4, ... 128.
 
         A side move is open when the cell it enters is free; a diagonal one when
-        that cell and both side cells it passes between are free.  (The grid
-        works this out for all cells at once, with numpy, in ``_moves_mask``.)
+        that cell and both side cells it passes between are free.  An obstacle
+        has no moves.  (The grid works this out for all cells at once, with
+        numpy, in ``_moves_mask``.)
         """
         free = self._free
+        if not free[i]:
+            return 0
         bits = 0
         for k, d in enumerate(self._orth):
             if free[i + d]:
@@ -462,4 +465,5 @@ def _moves_mask(padded: np.ndarray, connectivity: int) -> bytearray:
     inner = mask[1:-1, 1:-1]
     for k, open_ in enumerate(sides):
         inner |= open_.astype(np.uint8) << k
+    inner[~free[1:-1, 1:-1]] = 0  # an obstacle has no moves
     return bytearray(mask.tobytes())

@@ -121,26 +121,29 @@ def _follow_pointers(b: dict, start, goal, h: dict, limit: int) -> list:
     return path
 
 
-def _descend(succ: Callable, g: dict, start, goal, limit: int) -> list:
+def _descend(succ: Callable, g: dict, start, goal, limit: int) -> tuple[list, float]:
     """D* Lite: from ``start`` step to the successor minimising c + g (first on ties).
 
     The robot's own g may still be ∞ (the optimised D* Lite stops once
     rhs(s_start) <= g(s_start)); its successors' g values are what count.
-    ``[]`` if no successor has a finite c + g.
+    Returns the path and its cost (the sum of the steps' c); ``([], inf)`` if
+    no successor has a finite c + g.
     """
     path = [start]
+    cost = 0.0
     s = start
     while s != goal:
-        best, nxt = INF, None
+        best, nxt, step = INF, None, INF
         for v, c in succ(s):
             value = c + g.get(v, INF)
             if value < best:
-                best, nxt = value, v
+                best, nxt, step = value, v, c
         if nxt is None or len(path) > limit:
-            return []
+            return [], INF
         path.append(nxt)
+        cost += step
         s = nxt
-    return path
+    return path, cost
 
 
 def _path_maps(path: list, to_goal: dict) -> tuple[dict, dict]:
@@ -154,7 +157,7 @@ def _path_maps(path: list, to_goal: dict) -> tuple[dict, dict]:
 def _path_cost(succ: Callable, path: list) -> float:
     total = 0.0
     for a, b in zip(path, path[1:]):
-        total += dict(succ(a)).get(b, INF)
+        total += next((c for v, c in succ(a) if v == b), INF)
     return total if path else INF
 
 
@@ -470,8 +473,8 @@ class ReplanTrace(Trace):
             events=here, shape=space.shape if grid else None,
         )
         if lite:
-            path = _descend(succ, g, robot, self.goal, limit)
-            return DStarLiteState(path=path, cost=_path_cost(succ, path), g=g, rhs=rhs,
+            path, cost = _descend(succ, g, robot, self.goal, limit)
+            return DStarLiteState(path=path, cost=cost, g=g, rhs=rhs,
                                   open=[(n, key) for n, (key, _) in order], km=km, **common)
         path = _follow_pointers(b, robot, self.goal, h, limit)
         open_ = [(n, k[n], h[n]) for n, _ in order]
@@ -626,8 +629,7 @@ class _Replanner:
         kmin = self._search(first=call == 0)
         expanded = self._work
         self.expansions += len(expanded)
-        path = self._read_path()
-        cost = _path_cost(self._succ_all, path)
+        path, cost = self._read_path()
         if path and cost == INF:
             raise RuntimeError(f"{self.title} read a blocked path {path}: this is a bug")
         if self._emit:
@@ -1007,11 +1009,11 @@ class DStar(_Replanner):
     def _robot_cost(self) -> float:
         return self._h.get(self._robot, INF)
 
-    def _read_path(self) -> list:
+    def _read_path(self) -> tuple[list, float]:
         path = _follow_pointers(self._b, self._robot, self._goal, self._h, self._limit)
         if not path and self._h.get(self._robot, INF) < INF:
             raise RuntimeError("D*'s back-pointers do not lead to the goal: this is a bug")
-        return path
+        return path, _path_cost(self._succ_all, path)
 
     def _result_maps(self, path) -> tuple:
         # only the path's entries: copying every h and back-pointer would cost
@@ -1165,16 +1167,15 @@ class DStarLite(_Replanner):
 
     # ---------------------------------------------------------------- arcs
     def _succ(self, u):
-        """``(s', c(u, s'))`` for the moves out of u that are possible now."""
-        if self._grid:
-            return () if u in self._blocked else self._map.neighbors(u)
+        """``(s', c(u, s'))`` for the moves out of u that are possible now.
+
+        (A grid lists no moves out of or into an obstacle.)
+        """
         return self._map.neighbors(u)
 
     def _pred(self, u):
         """``(s, c(s, u))`` for the moves into u that are possible now."""
-        if self._grid:  # grid moves are symmetric
-            return () if u in self._blocked else self._map.neighbors(u)
-        return self._map.predecessors(u)
+        return self._map.predecessors(u)  # (on a grid the same moves: they are symmetric)
 
     def _set_rhs(self, s, value: float) -> None:
         if value != self._rhs.get(s, INF):
@@ -1189,7 +1190,8 @@ class DStarLite(_Replanner):
     # ---------------------------------------------------------------- the paper's procedures
     def calculate_key(self, s) -> tuple:
         """CalculateKey(s) = [min(g, rhs) + h(s_start, s) + km; min(g, rhs)], rounded."""
-        m = min(self._g.get(s, INF), self._rhs.get(s, INF))
+        g, rhs = self._g.get(s, INF), self._rhs.get(s, INF)
+        m = g if g < rhs else rhs  # (min() of two, without the call)
         return (round(m + self.h(s) + self.km, DIGITS), round(m, DIGITS))
 
     def _top(self):
@@ -1229,6 +1231,7 @@ class DStarLite(_Replanner):
         """ComputeShortestPath(): expand until no key in U is below the robot's key
         and rhs(s_start) <= g(s_start) (then rhs(s_start) is its cost to the goal)."""
         g, rhs, U, goal, emit = self._g, self._rhs, self._U, self._goal, self._emit
+        pred = self._map.predecessors  # = self._pred, one call fewer per expansion
         s_start = self._robot
         while (self.top_key() < self.calculate_key(s_start)
                or rhs.get(s_start, INF) > g.get(s_start, INF)):
@@ -1249,7 +1252,7 @@ class DStarLite(_Replanner):
                 self._touch(u)
                 if emit:
                     emit(("expand", u, g[u], rhs[u], None, g_old))
-                for s, c in self._pred(u):
+                for s, c in pred(u):
                     if s != goal:
                         self._set_rhs(s, min(rhs.get(s, INF), c + g[u]))
                     self.update_vertex(s)
@@ -1261,7 +1264,7 @@ class DStarLite(_Replanner):
                 self._touch(u)
                 if emit:
                     emit(("expand", u, INF, rhs.get(u, INF), None, g_old))
-                for s, c in self._pred(u):
+                for s, c in pred(u):
                     if rhs.get(s, INF) == c + g_old and s != goal:
                         self._set_rhs(s, self._min_succ(s))
                     self.update_vertex(s)
@@ -1293,11 +1296,12 @@ class DStarLite(_Replanner):
     def _robot_cost(self) -> float:
         return self._rhs.get(self._robot, INF)  # rhs(s_start): its cost to the goal
 
-    def _read_path(self) -> list:
-        path = _descend(self._succ, self._g, self._robot, self._goal, self._limit)
+    def _read_path(self) -> tuple[list, float]:
+        succ = self._map.neighbors  # = self._succ, one call fewer per step
+        path, cost = _descend(succ, self._g, self._robot, self._goal, self._limit)
         if not path and self._rhs.get(self._robot, INF) < INF:
             raise RuntimeError("D* Lite's g values do not lead to the goal: this is a bug")
-        return path
+        return path, cost
 
     def _result_maps(self, path) -> tuple:
         return _path_maps(path, self._g)  # the path's entries only, as in DStar
@@ -1306,9 +1310,9 @@ class DStarLite(_Replanner):
         """The values D* Lite holds now, as a :class:`DStarLiteState`."""
         node = self._map.node
         live = sorted(self._U.values())
-        path = _descend(self._succ, self._g, self._robot, self._goal, self._limit)
+        path, cost = _descend(self._succ, self._g, self._robot, self._goal, self._limit)
         return DStarLiteState(
-            path=[node(n) for n in path], cost=_path_cost(self._succ_all, path),
+            path=[node(n) for n in path], cost=cost,
             g={node(n): v for n, v in self._g.items() if v < INF},
             rhs={node(n): v for n, v in self._rhs.items() if v < INF},
             open=[(node(e[3]), e[:2]) for e in live], km=self.km, **self._common_state(),
