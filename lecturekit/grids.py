@@ -465,5 +465,5 @@ def _moves_mask(padded: np.ndarray, connectivity: int) -> bytearray:
     inner = mask[1:-1, 1:-1]
     for k, open_ in enumerate(sides):
         inner |= open_.astype(np.uint8) << k
-    inner[~free[1:-1, 1:-1]] = 0  # an obstacle has no moves
+    inner *= free[1:-1, 1:-1]  # an obstacle has no moves
     return bytearray(mask.tobytes())

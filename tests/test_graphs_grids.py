@@ -5,6 +5,8 @@ import math
 import networkx as nx
 import numpy as np
 import pytest
+from hypothesis import given
+from strategies import graphs, grids
 
 from lecturekit import Graph, GridMap
 from lecturekit.search import astar, wavefront
@@ -108,3 +110,54 @@ def test_set_blocked_and_copy_are_independent():
     assert other.set_blocked([(0, 1)]) == [(0, 1)]
     assert grid.is_free((0, 1)) and not other.is_free((0, 1))
     assert other.set_blocked([(0, 1)]) == []  # already blocked: no change
+
+
+# ---------------------------------------------------------------------- the move table
+def table_moves(table, u):
+    """The moves the searches read out of a MoveTable, as (node, cost) pairs."""
+    return [(table.node(u + d), c) for d, c in table.moves[table.kind[u]]]
+
+
+@given(graphs(integer=False))
+def test_a_graphs_move_table_lists_its_edges_in_order(case):
+    g = case[0]
+    table = g.move_table()
+    for u, name in enumerate(table.names):
+        assert table.number(name) == u and table.index(u) == name
+        assert table_moves(table, u) == list(g.neighbors(name))
+
+
+def test_a_graphs_move_table_follows_cost_changes():
+    g = Graph.from_edges([("A", "B", 1), ("B", "C", 2)])
+    before = g.move_table()
+    g.set_cost("B", "C", 5)
+    g.add_edge("C", "D", 1)
+    after = g.move_table()
+    assert table_moves(after, after.number("B")) == [("A", 1.0), ("C", 5.0)]
+    assert table_moves(after, after.number("D")) == [("C", 1.0)]
+    assert table_moves(before, before.number("B")) == [("A", 1.0), ("C", 2.0)]  # a snapshot
+
+
+@given(grids(max_side=7))
+def test_a_grids_move_table_lists_every_cells_moves(case):
+    grid = case[0]
+    table = grid.move_table()
+    rows, cols = grid.shape
+    for r in range(rows):
+        for c in range(cols):
+            i = grid.index((r, c))
+            want = grid.neighbors_of((r, c)) if grid.is_free((r, c)) else []  # an obstacle: none
+            assert table_moves(table, i) == want
+
+
+def test_a_grids_move_table_sees_later_changes():
+    grid = GridMap.from_text("""
+        ...
+        ...
+        ...""", connectivity=8)
+    table = grid.move_table()
+    centre = grid.index((1, 1))
+    assert len(table_moves(table, centre)) == 8
+    grid.set_blocked([(0, 1)])  # N is now an obstacle, and NE and NW pass its side
+    assert [cell for cell, _ in table_moves(table, centre)] == [(1, 2), (2, 1), (1, 0), (2, 2), (2, 0)]
+    assert table_moves(table, grid.index((0, 1))) == []
