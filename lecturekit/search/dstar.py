@@ -586,7 +586,7 @@ class _Replanner:
         self._work: list = []  # nodes expanded in the current call
         self._touched: dict = {}
         self._dirty = True  # something happened since the last call finished
-        self.touched: list = []
+        self._last_touched: dict = {}  # what the last call touched (decoded when read)
         self._changed: dict = {}  # (u, v) -> cost, every arc changed so far
         self.result: SearchResult | None = None
         self.trace = ReplanTrace(self.algorithm, self._map, start, goal) if trace else None
@@ -602,6 +602,12 @@ class _Replanner:
     @property
     def goal(self):
         return self._map.node(self._goal)
+
+    @property
+    def touched(self) -> list:
+        """The nodes whose values the last call changed (a grid's as ``(row, col)``)."""
+        node = self._map.node
+        return [node(n) for n in self._last_touched]
 
     @property
     def map(self):
@@ -634,9 +640,7 @@ class _Replanner:
             raise RuntimeError(f"{self.title} read a blocked path {path}: this is a bug")
         if self._emit:
             self._emit(("done", self._robot, cost, kmin, None, len(expanded)))
-        node = self._map.node
-        self.touched = [node(n) for n in self._touched]
-        self._touched = {}
+        self._last_touched, self._touched = self._touched, {}
         self._dirty = False
         parent, values = self._result_maps(path)
         self.result = SearchResult(
