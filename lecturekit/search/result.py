@@ -80,8 +80,12 @@ class SearchResult:
     @property
     def g(self) -> dict:
         node = self._space.node
-        g_idx = self._g_idx() if callable(self._g_idx) else self._g_idx  # (BFS/DFS: worked out now)
-        return self._decoded("g", lambda: {node(k): v for k, v in g_idx.items()})
+
+        def make():
+            g_idx = self._g_idx() if callable(self._g_idx) else self._g_idx  # BFS/DFS: work it out
+            return {node(k): v for k, v in g_idx.items()}
+
+        return self._decoded("g", make)
 
     def __repr__(self) -> str:
         label = self._space.node_label
