@@ -249,7 +249,7 @@ def trace_rows(sc: Scenario, conn: int, repeats: int, algorithms) -> list[dict]:
                              repeats)
         if traced.path != plain.path or traced.expanded != plain.expanded:
             raise WrongPath(f"{name} with trace=True took a different path or expansion order")
-        events = len(traced.trace)
+        events, records = len(traced.trace), len(traced.trace.raw)  # (keeps are not recorded)
         del traced
         gc.collect()
         # memory: peak of the same search without and with the recorder
@@ -262,7 +262,8 @@ def trace_rows(sc: Scenario, conn: int, repeats: int, algorithms) -> list[dict]:
         tracemalloc.stop()
         del r
         out.append(dict(size=sc.size, connectivity=conn, algorithm=name, off_s=t_off, on_s=t_on,
-                        ratio=t_on / t_off, events=events, peak_off_b=peak_off, peak_on_b=peak_on,
+                        ratio=t_on / t_off, events=events, records=records,
+                        peak_off_b=peak_off, peak_on_b=peak_on,
                         bytes_per_event=(peak_on - peak_off) / max(events, 1)))
     return out
 
@@ -310,11 +311,16 @@ def grid_table(rows: list[Row]) -> list[str]:
 
 def trace_table(rows: list[dict]) -> list[str]:
     lines = ["| map | conn | search | trace=False ms | trace=True ms | ratio | events "
-             "| extra bytes/event |", "|---|---|---|---:|---:|---:|---:|---:|"]
+             "| records | extra bytes/event |", "|---|---|---|---:|---:|---:|---:|---:|---:|"]
     for t in rows:
         lines.append(f"| {t['size']}² | {t['connectivity']} | {t['algorithm']} | {fmt_ms(t['off_s'])} | "
                      f"{fmt_ms(t['on_s'])} | {t['ratio']:.2f} | {fmt_int(t['events'])} | "
-                     f"{t['bytes_per_event']:.0f} |")
+                     f"{fmt_int(t.get('records'))} | {t['bytes_per_event']:.0f} |")
+    lines.append("")
+    lines.append("*events* are what `Trace.events` replays; *records* what the search stored "
+                 "while it ran (a move that changes nothing, a keep, is written in when the "
+                 "events are read, not recorded).  Memory is the `tracemalloc` peak of the "
+                 "traced search minus the untraced one.")
     return lines
 
 
@@ -366,10 +372,15 @@ def targets(rows: list[Row], trace: list[dict], replan: dict | None, builds: dic
         worst = max(trace, key=lambda t: t["ratio"])
         add(f"trace=True ≤ 2× trace=False (worst: {worst['algorithm']} {worst['size']}² "
             f"{worst['connectivity']}-conn)", worst["ratio"], worst["ratio"] <= 2, "×")
-        per = [t["bytes_per_event"] for t in trace if t["events"] > 1000]
-        if len(per) > 1:
-            spread = max(per) / min(per)
-            add("trace memory linear in events (bytes/event max/min over runs)", spread,
+        # linear: for each search and move rule, bytes per event stay the same as the map grows
+        per: dict = {}
+        for t in trace:
+            if t["events"] > 1000:
+                per.setdefault((t["algorithm"], t["connectivity"]), []).append(t["bytes_per_event"])
+        spreads = [max(v) / min(v) for v in per.values() if len(v) > 1]
+        if spreads:
+            spread = max(spreads)
+            add("trace memory linear in events (bytes/event, max/min over map sizes)", spread,
                 spread <= 1.5, "×")
     if replan:
         out.extend(replan.get("targets", []))

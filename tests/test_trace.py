@@ -10,7 +10,7 @@ from lecturekit import GridMap, examples
 from lecturekit.search import Trace, astar, bfs, dfs, dijkstra
 from lecturekit.search.astar import _heuristic_for
 from lecturekit.search.bestfirst import best_first
-from lecturekit.search.result import numbered, numbered_h
+from lecturekit.search.result import numbered, numbered_h, tree_sums
 from lecturekit.search.uninformed import uninformed
 
 
@@ -33,7 +33,8 @@ class SnapshotTrace(Trace):
     def snapshot(self):
         live = self.live
         closed = set(live["closed"])
-        g = dict(live["g"])
+        # (BFS and DFS keep no g: it is the tree's, as the result works it out)
+        g = dict(live["g"]) if "g" in live else tree_sums(live["parent"], self.step_cost)
         if "open_heap" in live:
             entries = sorted(e for e in live["open_heap"] if -e[1] == g[e[3]] and e[3] not in closed)
             open_ = [(v, -ng, f + ng) for f, ng, _, v in entries]  # node, g, h
@@ -53,8 +54,9 @@ class SnapshotTrace(Trace):
 def assert_replay_matches(trace, space):
     node = space.move_table().node  # the live containers hold the move table's numbers
     bounds = trace.bounds
+    source = trace._source  # the raw record each event came from (a keep: the one before)
     for k in range(trace.n_steps + 1):
-        snap = trace.snaps[bounds[k + 1] - 1]  # after the last event of step k
+        snap = trace.snaps[source[bounds[k + 1] - 1]]  # after the last event of step k
         st = trace.state_at(k)
         assert st.g == {node(i): v for i, v in snap["g"].items()}, k
         assert st.parent == {node(i): (None if p is None else node(p))
@@ -97,6 +99,7 @@ def test_replay_of_random_graph_searches(case):
     for lifo, name in ((False, "bfs"), (True, "dfs")):
         table, s_num, t_num = numbered(g, s, t)
         rec = SnapshotTrace(name, table.node)
+        rec.step_cost = table.cost
         uninformed(table, s_num, t_num, lifo, rec)
         assert_replay_matches(rec, g)
 
@@ -182,3 +185,51 @@ def test_last_sentence_says_why_the_search_stopped():
     grid = GridMap.from_text("S.G")
     tr = wavefront(grid, grid.start, grid.goal, trace=True).trace
     assert tr.sentence(tr.n_steps).endswith("the wave has numbered every cell it can reach")
+
+
+def _moves_of(space, node):
+    """``(neighbour, cost)`` of every move out of ``node``, in neighbour order."""
+    if isinstance(space, GridMap):
+        return space.neighbors_of(node)
+    return list(space.neighbors(node))
+
+
+def assert_every_move_is_an_event(r, space):
+    """Each expansion is followed by one event per move it looked at, in the search's
+    order: what it changed as recorded, the rest as keeps written in on reading."""
+    tr = r.trace
+    for k in range(1, tr.n_steps + 1):
+        evs = [e for e in tr.step_events(k) if e.kind not in ("stale", "done")]
+        exp = evs[0]
+        assert exp.kind == "expand"
+        moves = [] if exp.node == r.goal else _moves_of(space, exp.node)
+        if r.algorithm == "dfs":
+            moves.reverse()
+        assert [e.node for e in evs[1:]] == [v for v, _ in moves], k
+        for e, (_, cost) in zip(evs[1:], moves):
+            assert e.parent == exp.node
+            if r.algorithm in ("bfs", "dfs"):
+                assert e.kind in ("push", "keep")
+                continue
+            assert e.g == exp.g + cost  # the g through the expanded node, kept or not
+            if e.kind == "keep":
+                assert e.old <= e.g  # no better than the g the node had
+            else:
+                assert e.old > e.g
+
+
+@given(graphs(integer=False))
+def test_keeps_written_in_are_the_moves_that_changed_nothing_on_graphs(case):
+    g, _, s, t = case
+    for r in (bfs(g, s, t, trace=True), dfs(g, s, t, trace=True),
+              dijkstra(g, s, t, trace=True), astar(g, s, t, heuristic="zero", trace=True)):
+        assert_every_move_is_an_event(r, g)
+        assert len(r.trace.raw) <= len(r.trace)
+
+
+@given(grids(max_side=7))
+def test_keeps_written_in_are_the_moves_that_changed_nothing_on_grids(case):
+    grid, _, s, t = case
+    for r in (bfs(grid, s, t, trace=True), dfs(grid, s, t, trace=True),
+              astar(grid, s, t, trace=True)):
+        assert_every_move_is_an_event(r, grid)

@@ -54,12 +54,14 @@ def best_first(table, start, goal, h=None, trace=None):
             continue
         closed.add(u)
         expanded.append(u)
-        if emit:
-            emit(("expand", u, g_u, h(u) if h else 0.0, parent[u], None))
+        out = moves[kind[u]]  # u's moves: to u + d, at this cost (see MoveTable)
+        if emit:  # (with the moves it looks at: those that improve nothing are keeps)
+            emit(("expand", u, g_u, h(u) if h else 0.0, parent[u], None,
+                  () if u == goal else out))
         if u == goal:
             found = True
             break
-        for d, cost in moves[kind[u]]:  # u's moves: to u + d, at this cost (see MoveTable)
+        for d, cost in out:
             v = u + d
             g_new = g_u + cost
             g_old = g.get(v, INF)
@@ -74,8 +76,6 @@ def best_first(table, start, goal, h=None, trace=None):
                         emit(("reopen", v, g_new, h_v, u, g_old))
                 elif emit:
                     emit(("push" if g_old == INF else "update", v, g_new, h_v, u, g_old))
-            elif emit:
-                emit(("keep", v, g_new, None, u, g_old))
 
     if emit:
         emit(("done", goal if found else None, g[goal] if found else None, None, None, None))

@@ -1,6 +1,6 @@
 """The step recorder: what a search did, as small events that replay.
 
-A search given ``trace=True`` appends one small tuple per thing it does:
+A search given ``trace=True`` records one small tuple per thing it does:
 
 =========  ==================================================================
 kind       meaning
@@ -22,6 +22,15 @@ parents in the order the priority queue would pop them, CLOSED in expansion
 order, every g and back-pointer, the path to the current node.  Widgets,
 tables and exercise checkers read these states; none re-runs a search.
 
+The search records even less than the table lists.  Its ``expand`` record
+also holds the moves it is about to look at (the shared tuple from its
+:class:`~lecturekit.graphs.MoveTable`, not a copy), and after it come records
+only for the moves that changed something.  Every other move it looked at was
+a ``keep``, and :attr:`Trace.events` writes those in, in the search's order,
+when the events are first read.  So a keep costs the search nothing; on a
+grid, where most moves lead to a node already seen, keeps used to be most of
+what tracing cost.  :attr:`Trace.raw` holds the records as made.
+
 A *step* is one expansion with everything it caused; step 0 is the start
 before anything was expanded.
 """
@@ -36,6 +45,7 @@ from typing import Any, NamedTuple
 __all__ = ["Event", "Trace", "SearchState", "OpenEntry"]
 
 INF = math.inf
+_CHANGES = frozenset(("push", "update", "reopen"))  # the records that change a node's g
 
 
 class Event(NamedTuple):
@@ -118,11 +128,12 @@ class Trace:
         self.raw: list[tuple] = []
         self._events: list[Event] | None = None
         self._bounds: list[int] | None = None
+        self._source: list[int] | None = None
 
     # ---------------------------------------------------------------- recording
     def emitter(self) -> Callable[[tuple], None]:
         """The function a search calls with each event tuple."""
-        self._events = self._bounds = None
+        self._events = self._bounds = self._source = None
         return self.raw.append
 
     def attach(self, **live) -> None:
@@ -135,34 +146,84 @@ class Trace:
     # ---------------------------------------------------------------- reading
     @property
     def events(self) -> list[Event]:
+        """Every event, decoded: nodes as the space names them, keeps written in."""
         if self._events is None:
-            d = self._decode
-            self._events = [
-                Event(k, None if n is None else d(n), g, h, None if p is None else d(p), o)
-                for k, n, g, h, p, o in self.raw
-            ]
+            self._events, self._source = self._decode_raw()
         return self._events
 
+    def _decode_raw(self) -> tuple[list[Event], list[int]]:
+        """The events of :attr:`raw`, and for each the raw record it came from
+        (for a keep, the record before it).
+
+        After the ``expand`` record of ``u`` come the records of the moves
+        that changed something, in the order of the moves it lists; each other
+        move is a keep: ``v`` seen already (BFS, DFS), or a g through ``u`` no
+        better than the one ``v`` had (the g the records so far gave it).
+        BFS and DFS record a push as the bare number of the node pushed, and
+        no costs at all: a node's g and depth are its parent's plus the move
+        (as :func:`~lecturekit.search.result.tree_sums` works them out).
+        """
+        d = self._decode
+        informed = self.algorithm not in ("bfs", "dfs", "wavefront")
+        raw = self.raw
+        events: list[Event] = []
+        source: list[int] = []
+        g: dict = {}  # each node's g (and depth), as the records so far set it
+        depth: dict = {}
+        i = 0
+        while i < len(raw):
+            kind, u, g_u, h, p, old = raw[i][:6]
+            if kind in _CHANGES:  # (BFS and DFS record only the start's push in full)
+                g[u] = g_u
+                depth[u] = None if informed else old
+            elif not informed and u is not None:  # expand, stale, done: read off the tree
+                g_u = g[u]
+                old = depth[u] if kind == "expand" else None
+            events.append(Event(kind, None if u is None else d(u), g_u, h,
+                                None if p is None else d(p), old))
+            source.append(i)
+            i += 1
+            if kind != "expand":
+                continue
+            for step, cost in raw[i - 1][6]:  # the moves u looked at, in its order
+                v = u + step
+                rec = raw[i] if i < len(raw) else None
+                if not informed and rec == v:  # BFS/DFS pushed v
+                    g[v], depth[v] = g_u + cost, old + 1
+                    events.append(Event("push", d(v), g[v], None, d(u), depth[v]))
+                elif informed and rec is not None and rec[1] == v and rec[0] in _CHANGES:
+                    k_v, _, g[v], h_v, _, old_v = rec
+                    events.append(Event(k_v, d(v), g[v], h_v, d(u), old_v))
+                else:
+                    g_keep, old_keep = (g_u + cost, g.get(v, INF)) if informed else (None, None)
+                    events.append(Event("keep", d(v), g_keep, None, d(u), old_keep))
+                    source.append(i - 1)
+                    continue
+                source.append(i)
+                i += 1
+        return events, source
+
     def __len__(self) -> int:
-        return len(self.raw)
+        """The number of events (keeps included)."""
+        return len(self.events)
 
     @property
     def bounds(self) -> list[int]:
         """Event index where each step starts; step k is ``events[b[k]:b[k+1]]``."""
         if self._bounds is None:
             b = [0]
-            raw = self.raw
+            events = self.events
             have_expand = False
-            for i, ev in enumerate(raw):
-                k = ev[0]
-                if k in ("stale", "expand") and i > 0 and raw[i - 1][0] != "stale":
+            for i, ev in enumerate(events):
+                k = ev.kind
+                if k in ("stale", "expand") and i > 0 and events[i - 1].kind != "stale":
                     b.append(i)
                     have_expand = False
                 if k == "expand":
                     have_expand = True
             if len(b) > 1 and not have_expand:
                 b.pop()  # trailing stale pops and "done" belong to the last step
-            b.append(len(raw))
+            b.append(len(events))
             self._bounds = b
         return self._bounds
 
@@ -188,8 +249,9 @@ class Trace:
         """The first step after ``step`` holding an event of one of ``kinds``."""
         kinds = {kinds} if isinstance(kinds, str) else set(kinds)
         b = self.bounds
+        events = self.events
         for s in range(step + 1, self.n_steps + 1):
-            if any(self.raw[i][0] in kinds for i in range(b[s], b[s + 1])):
+            if any(events[i].kind in kinds for i in range(b[s], b[s + 1])):
                 return s
         return None
 

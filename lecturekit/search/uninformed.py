@@ -30,9 +30,9 @@ def uninformed(table, start, goal, lifo: bool, trace=None):
 
     ``table`` is the space's :class:`~lecturekit.graphs.MoveTable`, ``start``
     and ``goal`` its numbers.  Returns ``(found, parent, expanded)``.  The
-    search itself needs only the back-pointers; a node's cost and depth along
-    the tree follow from them (:func:`tree_sums`), and are kept during the
-    search only when a trace is recorded, for its table.
+    search needs only the back-pointers; a node's cost and depth along the
+    tree follow from them (:func:`tree_sums`, and the trace works them out
+    the same way), so it keeps neither.
     """
     kind, moves = table.kind, table.moves
     frontier = deque([start])
@@ -44,9 +44,7 @@ def uninformed(table, start, goal, lifo: bool, trace=None):
     emit = None
     if trace is not None:
         emit = trace.emitter()
-        g, depth = {start: 0.0}, {start: 0}
-        trace.attach(g=g, parent=parent, closed=closed, expanded=expanded, frontier=frontier,
-                     depth=depth)
+        trace.attach(parent=parent, closed=closed, expanded=expanded, frontier=frontier)
         emit(("push", start, 0.0, None, None, 0))
     # BFS never re-adds a node it has seen (one with a parent); DFS re-adds one
     # still waiting (the newer entry, deeper in the branch, is the one it will
@@ -59,34 +57,29 @@ def uninformed(table, start, goal, lifo: bool, trace=None):
         if lifo:
             if u in closed:  # an older entry of a node already expanded
                 if emit:
-                    emit(("stale", u, g[u], None, None, None))
+                    emit(("stale", u, None, None, None, None))
                 continue
             closed.add(u)
         expanded.append(u)
-        if emit:
-            g_u, depth_v = g[u], depth[u] + 1
-            emit(("expand", u, g_u, None, parent[u], depth_v - 1))
+        out = moves[kind[u]]  # u's moves: to u + d (see MoveTable; the costs are not used)
+        if lifo:
+            out = out[::-1]  # so the first neighbour ends on top of the stack
+        if emit:  # the moves it will look at; each push is recorded as the node's bare number
+            emit(("expand", u, None, None, parent[u], None, () if u == goal else out))
         if u == goal:
             found = True
             break
-        out = moves[kind[u]]  # u's moves: to u + d, at this cost (see MoveTable)
-        if lifo:
-            out = reversed(out)  # so the first neighbour ends on top of the stack
-        for d, cost in out:
+        for d, _ in out:
             v = u + d
             if v in seen:
-                if emit:  # (no costs: BFS and DFS never compare them)
-                    emit(("keep", v, None, None, u, None))
                 continue
             parent[v] = u
             push(v)
             if emit:
-                g[v] = g_new = g_u + cost
-                depth[v] = depth_v
-                emit(("push", v, g_new, None, u, depth_v))
+                emit(v)
 
     if emit:
-        emit(("done", goal if found else None, g[goal] if found else None, None, None, None))
+        emit(("done", goal if found else None, None, None, None, None))
     return found, parent, expanded
 
 
