@@ -70,6 +70,8 @@ def check_against_dijkstra(planner, truth, r):
         assert r.cost == math.inf
     assert r.start == planner.robot and r.goal == planner.goal
     assert_valid_path(truth, r, planner.robot, planner.goal)
+    if isinstance(planner, DStarLite):  # the steps it kept from earlier calls are still right
+        assert r.path == planner.state().path  # (state() reads the path afresh from g)
 
 
 def pick(seq, i):

@@ -97,6 +97,7 @@ __all__ = [
 INF = math.inf
 NEW, OPEN, CLOSED = "NEW", "OPEN", "CLOSED"
 DIGITS = 9  # keys are compared at this many decimals
+_SCALE = 10.0 ** DIGITS  # round(x * _SCALE) / _SCALE is round(x, DIGITS), in a third of the time
 
 #: event kinds each planner records (see :class:`ReplanTrace`)
 DSTAR_EVENTS = ("replan", "block", "free", "cost", "move", "insert", "expand", "raise",
@@ -121,28 +122,42 @@ def _follow_pointers(b: dict, start, goal, h: dict, limit: int) -> list:
     return path
 
 
-def _descend(succ: Callable, g: dict, start, goal, limit: int) -> tuple[list, float]:
+def _descend(succ: Callable, g: dict, start, goal, limit: int,
+             known: dict | None = None) -> tuple[list, float]:
     """D* Lite: from ``start`` step to the successor minimising c + g (first on ties).
 
     The robot's own g may still be ∞ (the optimised D* Lite stops once
     rhs(s_start) <= g(s_start)); its successors' g values are what count.
     Returns the path and its cost (the sum of the steps' c); ``([], inf)`` if
     no successor has a finite c + g.
+
+    ``known`` (a planner's, kept between calls) maps nodes to the step
+    ``(next, c)`` worked out for them before and still right: the planner
+    drops a node's step when the g of one of its successors or the cost of
+    one of its moves changes.  Those steps are taken as they are, and the ones
+    worked out here are added to it.
     """
     path = [start]
     cost = 0.0
     s = start
     while s != goal:
-        best, nxt, step = INF, None, INF
-        for v, c in succ(s):
-            value = c + g.get(v, INF)
-            if value < best:
-                best, nxt, step = value, v, c
-        if nxt is None or len(path) > limit:
+        step = known.get(s) if known is not None else None
+        if step is None:
+            best, nxt, c_best = INF, None, INF
+            for v, c in succ(s):
+                value = c + g.get(v, INF)
+                if value < best:
+                    best, nxt, c_best = value, v, c
+            if nxt is None:
+                return [], INF
+            step = (nxt, c_best)
+            if known is not None:
+                known[s] = step
+        if len(path) > limit:
             return [], INF
-        path.append(nxt)
-        cost += step
-        s = nxt
+        s, c = step
+        path.append(s)
+        cost += c
     return path, cost
 
 
@@ -1165,6 +1180,7 @@ class DStarLite(_Replanner):
         self._tie = count()
         self.km = 0.0
         self._s_last = self._robot
+        self._steps: dict = {}  # node -> (next, c) along the path, while still right
         self.h = self._make_h(self._robot)
         self._set_rhs(self._goal, 0.0)
         self.update_vertex(self._goal)  # U.Insert(s_goal, [h(s_start, s_goal); 0])
@@ -1193,10 +1209,16 @@ class DStarLite(_Replanner):
 
     # ---------------------------------------------------------------- the paper's procedures
     def calculate_key(self, s) -> tuple:
-        """CalculateKey(s) = [min(g, rhs) + h(s_start, s) + km; min(g, rhs)], rounded."""
+        """CalculateKey(s) = [min(g, rhs) + h(s_start, s) + km; min(g, rhs)], rounded.
+
+        Rounded to ``DIGITS`` decimals, so that two sums of 1s and √2s that are
+        equal compare equal whatever order they were added in.
+        """
         g, rhs = self._g.get(s, INF), self._rhs.get(s, INF)
         m = g if g < rhs else rhs  # (min() of two, without the call)
-        return (round(m + self.h(s) + self.km, DIGITS), round(m, DIGITS))
+        if m == INF:
+            return (INF, INF)
+        return (round((m + self.h(s) + self.km) * _SCALE) / _SCALE, round(m * _SCALE) / _SCALE)
 
     def _top(self):
         heap, U = self._heap, self._U
@@ -1281,6 +1303,7 @@ class DStarLite(_Replanner):
 
     def _update_arc(self, u, v, c_old: float, c_new: float) -> None:
         """The paper's update of one changed edge (u, v) (Main, optimised version)."""
+        self._steps.pop(u, None)  # u's step along the path may change (see _read_path)
         if u == self._goal:  # rhs(goal) stays 0
             return
         g = self._g
@@ -1301,8 +1324,15 @@ class DStarLite(_Replanner):
         return self._rhs.get(self._robot, INF)  # rhs(s_start): its cost to the goal
 
     def _read_path(self) -> tuple[list, float]:
+        # A node's step along the path depends on its successors' g and its moves'
+        # costs: forget the steps of the nodes next to one this call expanded (its
+        # g changed; the moves changed were dropped in _update_arc), keep the rest.
+        steps, pred = self._steps, self._map.predecessors
+        for u in self._work:
+            for s, _ in pred(u):
+                steps.pop(s, None)
         succ = self._map.neighbors  # = self._succ, one call fewer per step
-        path, cost = _descend(succ, self._g, self._robot, self._goal, self._limit)
+        path, cost = _descend(succ, self._g, self._robot, self._goal, self._limit, steps)
         if not path and self._rhs.get(self._robot, INF) < INF:
             raise RuntimeError("D* Lite's g values do not lead to the goal: this is a bug")
         return path, cost
