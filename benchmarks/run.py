@@ -42,6 +42,7 @@ from scenarios import (
     path_cost,
     require_equal,
     timed,
+    timed_pair,
 )
 
 from lecturekit import GridMap
@@ -244,9 +245,9 @@ def trace_rows(sc: Scenario, conn: int, repeats: int, algorithms) -> list[dict]:
     for name, search in (("bfs", bfs), ("dijkstra", dijkstra), ("astar", astar)):
         if name not in algorithms:
             continue
-        t_off, plain = timed(lambda search=search: search(grid, sc.start, sc.goal), repeats)
-        t_on, traced = timed(lambda search=search: search(grid, sc.start, sc.goal, trace=True),
-                             repeats)
+        t_off, t_on, plain, traced = timed_pair(
+            lambda search=search: search(grid, sc.start, sc.goal),
+            lambda search=search: search(grid, sc.start, sc.goal, trace=True), repeats)
         if traced.path != plain.path or traced.expanded != plain.expanded:
             raise WrongPath(f"{name} with trace=True took a different path or expansion order")
         events, records = len(traced.trace), len(traced.trace.raw)  # (keeps are not recorded)

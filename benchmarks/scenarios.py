@@ -153,3 +153,25 @@ def timed(fn, repeats: int, min_total: float = 0.2):
         times.append(clock() - t0)
         spent += times[-1]
     return statistics.median(times), result
+
+
+def timed_pair(fn_a, fn_b, repeats: int, min_total: float = 0.4):
+    """:func:`timed` for two calls to compare, run in turns (a, b, a, b, ...).
+
+    Taking turns lets a slow spell of the machine fall on both, so their
+    ratio is not one run's bad luck.  Returns both medians and both results.
+    """
+    clock = CLOCK["clock"]
+    gc.collect()
+    times: tuple[list, list] = ([], [])
+    results = [None, None]
+    spent = 0.0
+    while len(times[0]) < max(1, repeats) or (spent < min_total
+                                               and len(times[0]) < 20 * max(1, repeats)):
+        for k, fn in enumerate((fn_a, fn_b)):
+            results[k] = None  # (the last result is not kept alive while the next one runs)
+            t0 = clock()
+            results[k] = fn()
+            times[k].append(clock() - t0)
+            spent += times[k][-1]
+    return statistics.median(times[0]), statistics.median(times[1]), results[0], results[1]
