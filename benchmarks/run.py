@@ -24,6 +24,7 @@ import json
 import math
 import os
 import platform
+import subprocess
 import sys
 import time
 import tracemalloc
@@ -49,7 +50,7 @@ from lecturekit import GridMap
 from lecturekit.search import astar, bfs, dijkstra
 
 HERE = Path(__file__).resolve().parent
-PARTS = ("grid", "trace", "replan")
+PARTS = ("grid", "trace", "replan", "widgets")
 
 
 @dataclass
@@ -388,6 +389,38 @@ def targets(rows: list[Row], trace: list[dict], replan: dict | None, builds: dic
     return out
 
 
+# ---------------------------------------------------------------------------- widget steps
+WIDGET_SCRIPTS = ("widget_steps.py", "widget_steps_trajectory.py")
+
+
+def widget_report(say=print) -> dict:
+    """The widget step timings: the two widget scripts, each in a fresh interpreter
+    (matplotlib's Agg backend, no browser), their tables as printed."""
+    out = {}
+    for script in WIDGET_SCRIPTS:
+        say(f"\nwidgets: {script}")
+        p = subprocess.run([sys.executable, str(HERE / script)], capture_output=True, text=True,
+                           check=False, cwd=HERE.parent)
+        if p.returncode != 0:
+            raise RuntimeError(f"{script} failed (exit {p.returncode}):\n{p.stderr}")
+        say(p.stdout.rstrip())
+        out[script] = p.stdout.rstrip()
+    text = "\n".join(out.values())
+    out["met"] = "all within target" in text and "target < 200 ms: met" in text
+    return out
+
+
+def widget_markdown(report: dict) -> list[str]:
+    body = "\n".join(report[s] for s in WIDGET_SCRIPTS)
+    return ["Kernel-side time per step: a \"next\" click on a step not shown before and on one "
+            "seen before (`benchmarks/widget_steps.py`), a slider change of the trajectory "
+            "widgets (`benchmarks/widget_steps_trajectory.py`); each script runs in a fresh "
+            "interpreter, wall-clock time.  Targets: 100 ms per step on the lecture graphs, "
+            "200 ms on a 50×50 grid and for the arm.  The browser round trip comes on top: "
+            "the browser tests measure the Dijkstra table stepper's click-to-DOM latency in "
+            "JupyterLab (`tests/browser`).", "", "```", body, "```"]
+
+
 def targets_table(tgts: list[dict]) -> list[str]:
     lines = ["| target | measured | met |", "|---|---:|---|"]
     for t in tgts:
@@ -438,8 +471,9 @@ def parse(argv=None):
     p.add_argument("--markdown", metavar="OUT", help="write the summary as Markdown")
     p.add_argument("--quick", action="store_true",
                    help="smoke run: sizes 20,40, one repeat, small replanning maps")
-    p.add_argument("--parts", default=",".join(PARTS),
-                   help=f"which parts to run, comma-separated from {','.join(PARTS)}")
+    p.add_argument("--parts", default=None,
+                   help=f"which parts to run, comma-separated from {','.join(PARTS)} "
+                        "(default: all; with --quick all but widgets)")
     p.add_argument("--replan-sizes", default="100,300", help="navigation episode map sides")
     p.add_argument("--trace-max", type=int, default=300,
                    help="largest map side for the BFS/Dijkstra trace runs (A* runs on all)")
@@ -452,6 +486,8 @@ def parse(argv=None):
         a.sizes, a.repeats, a.replan_sizes = "20,40", 1, "20,40"
     a.sizes = [int(s) for s in a.sizes.split(",") if s.strip()]
     a.replan_sizes = [int(s) for s in a.replan_sizes.split(",") if s.strip()]
+    if a.parts is None:
+        a.parts = ",".join(p for p in PARTS if not (a.quick and p == "widgets"))
     a.parts = [s.strip() for s in a.parts.split(",") if s.strip()]
     bad = [s for s in a.parts if s not in PARTS]
     if bad:
@@ -508,11 +544,15 @@ def main(argv=None) -> int:
             import replanning
 
             replan = replanning.run(a.replan_sizes, a.seed, a.repeats, quick=a.quick, say=say)
+        widgets = widget_report(say) if "widgets" in a.parts else None
     except WrongPath as e:
         print(f"\nFAILED: wrong path: {e}", file=sys.stderr)
         return 1
 
     tgts = targets(rows, trace, replan, builds)
+    if widgets:
+        tgts.append(dict(target="widget steps within their targets (see Widget step times)",
+                         measured=None, unit="", met=widgets["met"]))
     md = ["# lecturekit benchmarks\n",
           f"{time.strftime('%Y-%m-%d')}; {info['cpu']}, {info['cores']} cores, "
           f"Python {info['python']}; {info['versions']}.  Maps: {DENSITY_NOTE}; seeds "
@@ -526,6 +566,8 @@ def main(argv=None) -> int:
         md += ["\n## Trace cost\n"] + trace_table(trace)
     if replan:
         md += ["\n## Replanning\n"] + replan["markdown"]
+    if widgets:
+        md += ["\n## Widget step times\n"] + widget_markdown(widgets)
     text = "\n".join(md) + "\n"
     say("\n" + text)
     if a.markdown:
@@ -537,7 +579,7 @@ def main(argv=None) -> int:
             args={k: v for k, v in vars(a).items()}, machine=info, scenarios=scen,
             grid=[r.as_dict() for r in rows], trace=trace,
             replanning=None if replan is None else {k: v for k, v in replan.items() if k != "markdown"},
-            targets=tgts), indent=1, default=str))
+            widgets=widgets, targets=tgts), indent=1, default=str))
     say("all paths real and optimal")
     return 0
 
