@@ -142,36 +142,34 @@ def timed(fn, repeats: int, min_total: float = 0.2):
     ``20 * repeats`` calls or ``min_total`` seconds) so its median is not one
     tick of the clock.  The garbage of earlier work is collected first.
     """
-    clock = CLOCK["clock"]
-    gc.collect()
-    times = []
-    result = None
-    spent = 0.0
-    while len(times) < max(1, repeats) or (spent < min_total and len(times) < 20 * max(1, repeats)):
-        t0 = clock()
-        result = fn()
-        times.append(clock() - t0)
-        spent += times[-1]
-    return statistics.median(times), result
+    (median,), (result,) = timed_in_turns([fn], repeats, min_total)
+    return median, result
 
 
-def timed_pair(fn_a, fn_b, repeats: int, min_total: float = 0.4):
+def timed_pair(fn_a, fn_b, repeats: int, min_total: float = 0.2):
     """:func:`timed` for two calls to compare, run in turns (a, b, a, b, ...).
 
     Taking turns lets a slow spell of the machine fall on both, so their
     ratio is not one run's bad luck.  Returns both medians and both results.
     """
+    (t_a, t_b), (r_a, r_b) = timed_in_turns([fn_a, fn_b], repeats, min_total)
+    return t_a, t_b, r_a, r_b
+
+
+def timed_in_turns(fns, repeats: int, min_total: float) -> tuple[list, list]:
+    """Each ``fn()`` called in turn, round after round; their medians and last results."""
     clock = CLOCK["clock"]
     gc.collect()
-    times: tuple[list, list] = ([], [])
-    results = [None, None]
-    spent = 0.0
-    while len(times[0]) < max(1, repeats) or (spent < min_total
-                                               and len(times[0]) < 20 * max(1, repeats)):
-        for k, fn in enumerate((fn_a, fn_b)):
-            results[k] = None  # (the last result is not kept alive while the next one runs)
+    times: list[list] = [[] for _ in fns]
+    results: list = [None] * len(fns)
+    spent = 0.0  # per function, on average
+    rounds = 0
+    while rounds < max(1, repeats) or (spent < min_total and rounds < 20 * max(1, repeats)):
+        for k, fn in enumerate(fns):
+            results[k] = None  # (the last result is not kept alive while the next call runs)
             t0 = clock()
             results[k] = fn()
             times[k].append(clock() - t0)
-            spent += times[k][-1]
-    return statistics.median(times[0]), statistics.median(times[1]), results[0], results[1]
+            spent += times[k][-1] / len(fns)
+        rounds += 1
+    return [statistics.median(t) for t in times], results
