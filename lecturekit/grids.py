@@ -355,9 +355,12 @@ class GridMap:
         if heuristic == "zero":
             return lambda i: 0.0
         # Speed: |row - goal row| and |col - goal col| looked up in two short tables
-        # (one entry per row, per column) instead of computed at every call.
-        rows_away = [abs(r - gr) for r in range(self.shape[0] + 2)]
-        cols_away = [abs(c - gc) for c in range(w)]
+        # (one entry per row, per column) instead of computed at every call; both
+        # are slices of one shared table (a replanner makes them at every move).
+        n = max(self.shape[0] + 2, w)
+        away = _away(n)
+        rows_away = away[n - gr:n - gr + self.shape[0] + 2]
+        cols_away = away[n - gc:n - gc + w]
         if heuristic == "manhattan":
             return lambda i: rows_away[i // w] + cols_away[i % w]
         if heuristic == "chebyshev":
@@ -414,6 +417,12 @@ class GridMap:
 
 
 # ---------------------------------------------------------------------- speed-ups
+@functools.lru_cache(maxsize=16)
+def _away(n: int) -> list:
+    """``abs(k - n)`` for ``k = 0 .. 2n``: ``_away(n)[n - g + r]`` is ``abs(r - g)``."""
+    return [abs(k - n) for k in range(2 * n + 1)]
+
+
 @functools.lru_cache(maxsize=64)
 def _move_table(w: int, connectivity: int, closed: float | None = None) -> tuple:
     """For each bit pattern of open moves (see ``GridMap._mask_at``), its

@@ -6,6 +6,7 @@ import networkx as nx
 import numpy as np
 import pytest
 from hypothesis import given
+from hypothesis import strategies as st
 from strategies import graphs, grids
 
 from lecturekit import Graph, GridMap
@@ -72,6 +73,22 @@ def test_grid_heuristics_by_name():
                                     "zero": 0})
     assert grid.heuristic_warning("manhattan") and not grid.heuristic_warning("octile")
     assert grid.with_connectivity(4).heuristic_warning("manhattan") is None
+
+
+@given(st.integers(1, 9), st.integers(1, 9), st.data())
+def test_grid_heuristics_are_the_distances_from_every_cell_on_any_shape(rows, cols, data):
+    grid = GridMap(np.zeros((rows, cols), bool), connectivity=8)
+    goal = (data.draw(st.integers(0, rows - 1)), data.draw(st.integers(0, cols - 1)))
+    h = {name: grid.heuristic_function(goal, name) for name in
+         ("manhattan", "euclidean", "octile", "chebyshev")}
+    for r in range(rows):
+        for c in range(cols):
+            dr, dc = abs(r - goal[0]), abs(c - goal[1])
+            i = grid.index((r, c))
+            assert h["manhattan"](i) == dr + dc
+            assert h["chebyshev"](i) == max(dr, dc)
+            assert h["euclidean"](i) == pytest.approx(math.hypot(dr, dc))
+            assert h["octile"](i) == pytest.approx(max(dr, dc) + (math.sqrt(2) - 1) * min(dr, dc))
 
 
 def test_manhattan_with_diagonals_can_cost_optimality_octile_cannot():

@@ -1279,9 +1279,10 @@ class DStarLite(_Replanner):
                 self._touch(u)
                 if emit:
                     emit(("expand", u, g[u], rhs[u], None, g_old))
+                g_u = g[u]
                 for s, c in pred(u):
-                    if s != goal:
-                        self._set_rhs(s, min(rhs.get(s, INF), c + g[u]))
+                    if s != goal and c + g_u < rhs.get(s, INF):  # rhs(s) = min(rhs(s), c + g(u))
+                        self._set_rhs(s, c + g_u)
                     self.update_vertex(s)
             else:
                 # underconsistent: g(u) is too low (a cost went up); forget it
