@@ -48,6 +48,11 @@ from typing import Any, NamedTuple
 import numpy as np
 from numpy.polynomial import polynomial as npoly
 
+from lecturekit._validate import choice as _choice
+from lecturekit._validate import finite as _finite
+from lecturekit._validate import finite_array as _finite_array
+from lecturekit._validate import is_real as _is_real
+from lecturekit._validate import positive as _positive
 from lecturekit.errors import InvalidInputError
 
 __all__ = [
@@ -89,56 +94,6 @@ _FIX_T0 = "give the start time in seconds"
 # --------------------------------------------------------------------------
 # input checks (shared with lecturekit.arm)
 # --------------------------------------------------------------------------
-def _is_real(value: Any) -> bool:
-    if isinstance(value, (bool, np.bool_)):
-        return False
-    if isinstance(value, numbers.Real):
-        return True
-    return isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf"
-
-
-def _finite(name: str, value: Any, fix: str) -> float:
-    """Return ``value`` as a float or raise an error that names it."""
-    if not _is_real(value):
-        raise InvalidInputError(f"{name} must be a single finite number, got {value!r}; {fix}")
-    number = float(value)
-    if not math.isfinite(number):
-        raise InvalidInputError(f"{name} must be a finite number, got {number!r}; {fix}")
-    return number
-
-
-def _positive(name: str, value: Any, unit: str, fix: str) -> float:
-    """Return ``value`` as a float > 0 or raise an error that names it."""
-    number = _finite(name, value, fix)
-    if number <= 0:
-        raise InvalidInputError(f"{name} must be > 0 {unit}, got {number!r}; {fix}")
-    return number
-
-
-def _finite_array(name: str, values: Any, fix: str, empty_ok: bool = False) -> np.ndarray:
-    """Return ``values`` as a float array of finite numbers or raise naming the bad entry."""
-    try:
-        raw = np.asarray(values)
-    except (TypeError, ValueError):
-        raw = None
-    if raw is not None and raw.size == 0 and empty_ok:
-        return raw.astype(float)
-    if raw is None or raw.dtype.kind not in "iuf" or raw.size == 0:
-        raise InvalidInputError(
-            f"{name} must be a non-empty array of numbers, got {values!r}; {fix}"
-        )
-    array = raw.astype(float)
-    bad = np.flatnonzero(~np.isfinite(array))
-    if bad.size:
-        index = np.unravel_index(bad[0], array.shape)
-        where = ", ".join(str(int(i)) for i in index)
-        raise InvalidInputError(
-            f"{name} must hold finite numbers, but {name}[{where}] = {float(array[index])!r}; "
-            f"{fix}"
-        )
-    return array
-
-
 def _move(theta0: Any, thetaf: Any, tf: Any, v0: Any, vf: Any) -> tuple[float, ...]:
     """Check the arguments of a single move: angles, duration, end velocities."""
     return (
@@ -148,13 +103,6 @@ def _move(theta0: Any, thetaf: Any, tf: Any, v0: Any, vf: Any) -> tuple[float, .
         _finite("v0", v0, _FIX_VELOCITY),
         _finite("vf", vf, _FIX_VELOCITY),
     )
-
-
-def _choice(name: str, value: Any, choices: Sequence[str]) -> str:
-    if not isinstance(value, str) or value not in choices:
-        valid = ", ".join(repr(c) for c in choices)
-        raise InvalidInputError(f"unknown {name} {value!r}; choose one of {valid}")
-    return value
 
 
 def _width(text: str) -> int:
