@@ -246,10 +246,17 @@ class Graph:
     # ------------------------------------------------------------------ reading
     def neighbors(self, u: Node):
         """The ``(v, cost)`` pairs leaving ``u``, in insertion order."""
-        return self._succ[u].items()
+        return self._succ[self._require(u, "node")].items()
 
     def predecessors(self, v: Node):
         """The ``(u, cost)`` pairs entering ``v`` (the same as neighbours when undirected)."""
+        return self._pred[self._require(v, "node")].items()
+
+    # the searches' fast path: on a Graph a node is its own internal number (no checks)
+    def index_neighbors(self, u: Node):
+        return self._succ[u].items()
+
+    def index_predecessors(self, v: Node):
         return self._pred[v].items()
 
     def cost(self, u: Node, v: Node) -> float:

@@ -24,7 +24,7 @@ Examples
 ((3, 4), (0, 0), (2, 3))
 >>> grid.is_free((1, 1))
 False
->>> sorted(grid.neighbors_of((0, 0)))
+>>> sorted(grid.neighbors((0, 0)))
 [((0, 1), 1.0), ((1, 0), 1.0)]
 """
 
@@ -230,8 +230,10 @@ class GridMap:
                 f"{int(self._occ.sum())} obstacle cells)")
 
     # ------------------------------------------------------------------ the implicit graph
-    def neighbors(self, i: int) -> Sequence[tuple[int, float]]:
+    def index_neighbors(self, i: int) -> Sequence[tuple[int, float]]:
         """``(j, cost)`` for every move out of flat index ``i`` (order: see module doc).
+
+        The searches' fast path, on internal numbers; :meth:`neighbors` takes a cell.
 
         The moves open to ``i`` are one bit each in ``_mask[i]`` (see
         :meth:`_mask_at`, the definition), worked out once for the whole grid;
@@ -240,7 +242,7 @@ class GridMap:
         """
         return self._movers[self._mask[i]](i)
 
-    predecessors = neighbors  # moves are symmetric
+    index_predecessors = index_neighbors  # moves are symmetric
 
     def move_table(self) -> MoveTable:
         """The grid's moves as a :class:`~lecturekit.graphs.MoveTable`.
@@ -273,10 +275,13 @@ class GridMap:
                     bits |= 1 << k
         return bits
 
-    def neighbors_of(self, cell: Cell) -> list[tuple[Cell, float]]:
-        """:meth:`neighbors` in ``(row, col)`` form, for reading and tests."""
+    def neighbors(self, cell: Cell) -> list[tuple[Cell, float]]:
+        """``((row, col), cost)`` for every move out of the free ``cell``, in the module's order."""
         cell = self.require_free(cell, "cell")
-        return [(self.node(j), c) for j, c in self.neighbors(self.index(cell))]
+        return [(self.node(j), c) for j, c in self.index_neighbors(self.index(cell))]
+
+    predecessors = neighbors  # moves are symmetric
+    neighbors_of = neighbors  # the name before 0.2; kept for one release
 
     def adjacent(self, i: int) -> Sequence[tuple[int, float]]:
         """Every in-bounds geometric neighbour of ``i`` with its current move cost.
@@ -411,7 +416,7 @@ class GridMap:
         G = nx.Graph()
         for cell in self.free_cells:
             G.add_node(cell)
-            for j, c in self.neighbors(self.index(cell)):
+            for j, c in self.index_neighbors(self.index(cell)):
                 G.add_edge(cell, self.node(j), weight=c)
         return G
 

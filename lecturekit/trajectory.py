@@ -40,7 +40,6 @@ from __future__ import annotations
 
 import html
 import math
-import numbers
 import unicodedata
 from collections.abc import Iterator, Sequence
 from typing import Any, NamedTuple
@@ -51,7 +50,6 @@ from numpy.polynomial import polynomial as npoly
 from lecturekit._validate import choice as _choice
 from lecturekit._validate import finite as _finite
 from lecturekit._validate import finite_array as _finite_array
-from lecturekit._validate import is_real as _is_real
 from lecturekit._validate import positive as _positive
 from lecturekit.errors import InvalidInputError
 

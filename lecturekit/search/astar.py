@@ -218,7 +218,7 @@ def check_heuristic(space, goal, heuristic=None) -> HeuristicReport:
     else:  # grid moves are symmetric
         dist = dijkstra(space, goal).g
         nodes = space.free_cells
-        edges = [(u, space.node(j), w) for u in nodes for j, w in space.neighbors(space.index(u))]
+        edges = [(u, space.node(j), w) for u in nodes for j, w in space.index_neighbors(space.index(u))]
     hv = {n: h(space.index(n)) for n in nodes}
     true = {n: dist.get(n, math.inf) for n in nodes}
     over = [(n, hv[n], true[n]) for n in nodes if hv[n] > true[n] + 1e-9 and true[n] < math.inf]

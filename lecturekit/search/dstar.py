@@ -942,8 +942,8 @@ class DStar(_Replanner):
         space = self._map
         if self._grid or not space.directed:
             return [(Y, c, c) for Y, c in space.adjacent(X)]
-        succ = dict(space.neighbors(X))
-        pred = dict(space.predecessors(X))
+        succ = dict(space.index_neighbors(X))
+        pred = dict(space.index_predecessors(X))
         out = [(Y, pred.get(Y, INF), c) for Y, c in succ.items()]
         out += [(Y, c, INF) for Y, c in pred.items() if Y not in succ]
         return out
@@ -1191,11 +1191,11 @@ class DStarLite(_Replanner):
 
         (A grid lists no moves out of or into an obstacle.)
         """
-        return self._map.neighbors(u)
+        return self._map.index_neighbors(u)
 
     def _pred(self, u):
         """``(s, c(s, u))`` for the moves into u that are possible now."""
-        return self._map.predecessors(u)  # (on a grid the same moves: they are symmetric)
+        return self._map.index_predecessors(u)  # (on a grid the same moves: they are symmetric)
 
     def _set_rhs(self, s, value: float) -> None:
         if value != self._rhs.get(s, INF):
@@ -1258,7 +1258,7 @@ class DStarLite(_Replanner):
         """ComputeShortestPath(): expand until no key in U is below the robot's key
         and rhs(s_start) <= g(s_start) (then rhs(s_start) is its cost to the goal)."""
         g, rhs, U, goal, emit = self._g, self._rhs, self._U, self._goal, self._emit
-        pred = self._map.predecessors  # = self._pred, one call fewer per expansion
+        pred = self._map.index_predecessors  # = self._pred, one call fewer per expansion
         s_start = self._robot
         while (self.top_key() < self.calculate_key(s_start)
                or rhs.get(s_start, INF) > g.get(s_start, INF)):
@@ -1329,11 +1329,11 @@ class DStarLite(_Replanner):
         # A node's step along the path depends on its successors' g and its moves'
         # costs: forget the steps of the nodes next to one this call expanded (its
         # g changed; the moves changed were dropped in _update_arc), keep the rest.
-        steps, pred = self._steps, self._map.predecessors
+        steps, pred = self._steps, self._map.index_predecessors
         for u in self._work:
             for s, _ in pred(u):
                 steps.pop(s, None)
-        succ = self._map.neighbors  # = self._succ, one call fewer per step
+        succ = self._map.index_neighbors  # = self._succ, one call fewer per step
         path, cost = _descend(succ, self._g, self._robot, self._goal, self._limit, steps)
         if not path and self._rhs.get(self._robot, INF) < INF:
             raise RuntimeError("D* Lite's g values do not lead to the goal: this is a bug")

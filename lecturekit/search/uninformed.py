@@ -174,7 +174,7 @@ def wavefront(grid, start, goal, *, trace: bool = False):
     g_path = {s: 0.0}
     while found and path[-1] != t:
         here = path[-1]
-        nxt, cost = next((j, c) for j, c in grid.neighbors(here) if depth.get(j) == depth[here] - 1)
+        nxt, cost = next((j, c) for j, c in grid.index_neighbors(here) if depth.get(j) == depth[here] - 1)
         back[nxt] = here
         g_path[nxt] = g_path[here] + cost
         path.append(nxt)
