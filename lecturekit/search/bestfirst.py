@@ -10,6 +10,15 @@ never compared.  When a node's g improves, a new entry is pushed and the old
 one is left in the heap and skipped when popped ("lazy deletion": cheaper than
 searching the heap for it).  The goal is tested when it is *popped*, not when
 it is first seen: only then is its g final.
+
+**A better way** to a node is one whose g is lower by more than rounding:
+``g_new < g_old * BETTER`` with ``BETTER = 1 - 1e-9``.  Two sums of 1 and √2
+that are equal on paper (right-then-diagonal, diagonal-then-right) can differ
+in their last bit; taking that for an improvement would "update" a node to
+the same g, or reopen a closed node under a consistent heuristic, and tell a
+student something false.  So a new g within a relative 1e-9 of the old one
+is a *keep*, in the search, its trace and every table alike.  (The price: a
+path may cost up to a relative 1e-9 more than the true optimum.)
 """
 
 from __future__ import annotations
@@ -19,6 +28,7 @@ from heapq import heappop, heappush
 from itertools import count
 
 INF = math.inf
+BETTER = 1 - 1e-9  # g_new is an improvement when g_new < g_old * BETTER (see above)
 
 
 def best_first(table, start, goal, h=None, trace=None):
@@ -65,7 +75,7 @@ def best_first(table, start, goal, h=None, trace=None):
             v = u + d
             g_new = g_u + cost
             g_old = g.get(v, INF)
-            if g_new < g_old:  # a better way to v: record it, (re)insert v in OPEN
+            if g_new < g_old * BETTER:  # a better way to v: record it, (re)insert v in OPEN
                 g[v] = g_new
                 parent[v] = u
                 h_v = h(v) if h else 0.0

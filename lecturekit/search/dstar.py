@@ -97,7 +97,18 @@ __all__ = [
 INF = math.inf
 NEW, OPEN, CLOSED = "NEW", "OPEN", "CLOSED"
 DIGITS = 9  # keys are compared at this many decimals
-_SCALE = 10.0 ** DIGITS  # round(x * _SCALE) / _SCALE is round(x, DIGITS), in 40 % of the time
+QUANTUM = 10.0 ** -DIGITS  # one step of that lattice
+_SCALE = 10.0 ** DIGITS
+
+
+def snap(x: float) -> float:
+    """``x`` on the lattice of keys (``DIGITS`` decimals); ``inf`` stays ``inf``.
+
+    Two sums of 1s and √2s that are equal on paper then compare equal, whatever
+    order they were added in.  (``round(x * _SCALE) / _SCALE`` is ``round(x, DIGITS)``
+    in 40 % of the time.)
+    """
+    return x if x == INF else round(x * _SCALE) / _SCALE
 
 #: event kinds each planner records (see :class:`ReplanTrace`)
 DSTAR_EVENTS = ("replan", "block", "free", "cost", "move", "insert", "expand", "raise",
@@ -1097,7 +1108,19 @@ class DStarLite(_Replanner):
     Notes
     -----
     The paper adds ``h(s_last, s_start)`` to km when it next sees a changed
-    edge; here :meth:`move_to` adds it at once.  Both keep every key in U a
+    edge; here :meth:`move_to` adds it at once.
+
+    The paper's argument needs every key in U to be a lower bound of the key
+    its node would get now: after a move, ``h(s_last, s) <= h(s_last, s_start)
+    + h(s_start, s)`` (the triangle inequality of a consistent h) makes it so.
+    On paper that is often an equality (the robot moved straight towards s),
+    and in floating point the two sides of an equality can come out a hair
+    apart in either direction.  So km grows by ``h(s_last, s_start)`` plus one
+    :data:`QUANTUM` (1e-9, the step of the key lattice): a key from before a
+    move is then never above its new value, and the loop never stops on a
+    queued key that is a hair too high.  The price is a ``requeue`` (never a
+    wrong expansion) for a node whose key the move left equal on paper.  Keys
+    are exact to their lattice for costs up to about 10^6.  Both keep every key in U a
     lower bound of its true key, and this way ``replan()`` after a move
     without cost changes is also correct.  The priority queue is a binary heap
     with lazy deletion: U maps each node to its live heap entry and entries
@@ -1209,17 +1232,13 @@ class DStarLite(_Replanner):
 
     # ---------------------------------------------------------------- the paper's procedures
     def calculate_key(self, s) -> tuple:
-        """CalculateKey(s) = [min(g, rhs) + h(s_start, s) + km; min(g, rhs)], rounded.
+        """CalculateKey(s) = [min(g(s), rhs(s)) + h(s_start, s) + km; min(g(s), rhs(s))].
 
-        Rounded to ``DIGITS`` decimals (``round(x * _SCALE) / _SCALE``, a quicker
-        ``round(x, DIGITS)``), so that two sums of 1s and √2s that are equal
-        compare equal whatever order they were added in.
+        Both parts are put on the lattice of :func:`snap`, so keys that are equal on
+        paper compare equal.
         """
-        g, rhs = self._g.get(s, INF), self._rhs.get(s, INF)
-        m = g if g < rhs else rhs  # (min() of two, without the call)
-        if m == INF:
-            return (INF, INF)
-        return (round((m + self.h(s) + self.km) * _SCALE) / _SCALE, round(m * _SCALE) / _SCALE)
+        m = min(self._g.get(s, INF), self._rhs.get(s, INF))
+        return (snap(m + self.h(s) + self.km), snap(m))
 
     def _top(self):
         heap, U = self._heap, self._U
@@ -1317,7 +1336,9 @@ class DStarLite(_Replanner):
 
     def _on_move(self, old, new) -> tuple:
         km_old = self.km
-        self.km = round(self.km + self.h(new), DIGITS)  # km = km + h(s_last, s_start)
+        # km = km + h(s_last, s_start), and one QUANTUM more: with it every key queued
+        # before the move stays a lower bound of its new key despite rounding (see Notes)
+        self.km = self.km + self.h(new) + QUANTUM
         self._s_last = new
         self.h = self._make_h(new)  # h(s_start, ·) for the new s_start
         return km_old, self.km
