@@ -14,7 +14,7 @@
 
 from lecturekit.search.astar import HeuristicReport, HeuristicWarning, astar, check_heuristic
 from lecturekit.search.dijkstra import DijkstraTable, dijkstra, dijkstra_table
-from lecturekit.search.dstar import DStar, DStarLite, ReplanTrace
+from lecturekit.search.replan import DStar, DStarLite, ReplanTrace
 from lecturekit.search.result import SearchResult
 from lecturekit.search.trace import Event, SearchState, Trace
 from lecturekit.search.uninformed import bfs, dfs, wavefront

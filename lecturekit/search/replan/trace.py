@@ -1,0 +1,328 @@
+"""The replanners' recorder and its replay: one replay per planner.
+
+:class:`ReplanTrace` holds what both planners record and replays the world's
+events (moves, blocked cells, cost changes, calls); :class:`DStarTrace` and
+:class:`DStarLiteTrace` each replay their own planner's values and say its
+events in words.  A planner makes the one that fits it (``trace_class``).
+"""
+
+from __future__ import annotations
+
+import math
+from itertools import count
+
+from lecturekit.grids import GridMap
+from lecturekit.search.replan.paths import descend, follow_pointers, path_cost
+from lecturekit.search.replan.states import (
+    CLOSED,
+    OPEN,
+    DStarLiteState,
+    DStarState,
+    ReplanState,
+    obstacles_of,
+)
+from lecturekit.search.trace import Event, Trace
+
+__all__ = ["ReplanTrace", "DStarTrace", "DStarLiteTrace"]
+
+INF = math.inf
+
+
+def num(x) -> str:
+    if x is None:
+        return "?"
+    if x == INF:
+        return "∞"
+    x = float(x)
+    return f"{x:g}" if x.is_integer() else f"{x:.4g}"
+
+
+def key_text(key) -> str:
+    return f"[{num(key[0])}; {num(key[1])}]"
+
+
+
+
+def _set_finite(d: dict, key, value) -> None:
+    if value == INF:
+        d.pop(key, None)
+    else:
+        d[key] = value
+
+
+class ReplanTrace(Trace):
+    """Every event of a replanner's life, and their replay.
+
+    Events are 6-tuples ``(kind, node, a, b, other, old)``:
+
+    ==========  ===============================  =========================================
+    kind        fields                           meaning
+    ==========  ===============================  =========================================
+    replan      robot, cost now, -, -, call      a ``plan()`` (call 0) or ``replan()`` begins
+    block/free  cell                             a grid cell became an obstacle / free
+    cost        u, new, -, v, old                the arc u → v now costs ``new``
+    move        robot, km, -, previous, old km   the robot moved (D* Lite: km grows)
+    insert      X, k, h, b(X), old h             D*: INSERT(X, h) puts X on OPEN
+    expand      X, k, h, b(X), -                 D*: PROCESS-STATE takes X off OPEN
+    raise       X, k, h, b(X), -                 D*: X is a RAISE state (k < h)
+    improve     X, h, -, Y, old h                D*: RAISE state X lowered via Y (h(Y) ≤ k)
+    lower       X, k, h, b(X), -                 D*: X is (now) a LOWER state (k = h)
+    update      u, g, rhs, -, key or None        D* Lite: UpdateVertex(u) (None: left U)
+    expand      u, new g, rhs, -, old g          D* Lite: u expanded (g ← rhs, or g ← ∞)
+    requeue     u, -, -, -, new key              D* Lite: u's key was out of date
+    done        robot, cost, k_min/top k1, -, n  the call finished after n expansions
+    ==========  ===============================  =========================================
+
+    A *step* begins at every expansion, as in :class:`Trace`; in addition the
+    events that follow a finished call (moves, cost changes and the repairs
+    they start, the next ``replan``) open a step of their own, so the state of
+    that step shows the changed world before the replan's first expansion.
+    :attr:`replan_steps` lists these steps (the first is step 0).
+    """
+
+    def __init__(self, algorithm: str, space, start, goal) -> None:
+        super().__init__(algorithm, space.node, space.node_label, start, goal)
+        self.space = space.copy()  # the map as the planner first knew it
+        self._events = []
+        self._bounds_for = -1
+
+    @property
+    def events(self) -> list[Event]:
+        d = self._decode
+        if self._events is None:
+            self._events = []
+        for k, n, a, b, p, o in self.raw[len(self._events):]:
+            self._events.append(Event(k, d(n), a, b, None if p is None else d(p), o))
+        return self._events
+
+    @property
+    def bounds(self) -> list[int]:
+        if self._bounds_for != len(self.raw) or self._bounds is None:
+            b = [0]
+            after_done = False
+            for i, ev in enumerate(self.raw):
+                if i > 0 and (ev[0] == "expand" or after_done):
+                    b.append(i)
+                after_done = ev[0] == "done"
+            b.append(len(self.raw))
+            self._bounds = b
+            self._bounds_for = len(self.raw)
+        return self._bounds
+
+    @property
+    def replan_steps(self) -> list[int]:
+        """The step in which each ``plan()``/``replan()`` call begins (before it expands)."""
+        b = self.bounds
+        out = []
+        step = 0
+        for i, ev in enumerate(self.raw):
+            while b[step + 1] <= i:
+                step += 1
+            if ev[0] == "replan":
+                out.append(step)
+        return out
+
+    # ---------------------------------------------------------------- replay
+    def _succ_now(self, changed: dict):
+        """Arcs out of a node on the map as replayed: the first map plus the changed costs."""
+        space = self.space
+        if isinstance(space, GridMap):
+            index, node = space.index, space.node
+
+            def succ(u):
+                return [(node(j), changed.get((u, node(j)), c)) for j, c in space.adjacent(index(u))]
+        else:
+            def succ(u):
+                return [(v, changed.get((u, v), c)) for v, c in space.adjacent(u)]
+        return succ
+
+    # ---------------------------------------------------------------- replay
+    def state_at(self, step: int) -> ReplanState:
+        """Replay the events of steps ``0..step`` into the planner's values then."""
+        self._check_step(step)
+        stop = self.bounds[step + 1]
+        space = self.space
+        grid = isinstance(space, GridMap)
+        world = {"obstacles": set(obstacles_of(space)) if grid else set(), "robot": self.start,
+                 "calls": 0, "done": False, "touched": {}, "changed": {}}
+        values = self._fresh_values()
+        for ev in self.events[:stop]:
+            kind = ev.kind
+            if world["done"] and kind != "done":  # the first event after a finished call
+                world["done"] = False
+                world["touched"] = {}
+            if kind == "replan":
+                world["calls"] += 1
+            elif kind == "done":
+                world["done"] = True
+            elif kind == "block":
+                world["obstacles"].add(ev.node)
+            elif kind == "free":
+                world["obstacles"].discard(ev.node)
+            elif kind == "cost":
+                world["changed"][(ev.node, ev.parent)] = ev.g
+            else:
+                if kind == "move":
+                    world["robot"] = ev.node
+                self._apply(values, ev, world["touched"])
+        here = self.step_events(step)
+        limit = (space.shape[0] * space.shape[1] if grid else len(space)) + 1
+        common = dict(
+            step=step, calls=world["calls"], robot=world["robot"], goal=self.goal,
+            current=next((ev.node for ev in here if ev.kind == "expand"), None),
+            done=world["done"], touched=list(world["touched"]), obstacles=world["obstacles"],
+            changed_costs=world["changed"], events=here, shape=space.shape if grid else None,
+        )
+        return self._state(values, self._succ_now(world["changed"]), limit, common)
+
+    # a planner's replay: its values, one event applied to them, the state they make
+    def _fresh_values(self) -> dict:
+        raise NotImplementedError
+
+    def _apply(self, values: dict, ev: Event, touched: dict) -> None:
+        raise NotImplementedError
+
+    def _state(self, values: dict, succ, limit: int, common: dict) -> ReplanState:
+        raise NotImplementedError
+
+    # ---------------------------------------------------------------- words
+    def describe(self, ev: Event, closed=frozenset()) -> str:
+        """One event in words."""
+        L = self.label
+        kind, n = ev.kind, ev.node
+        if kind == "replan":
+            if ev.old == 0:
+                return f"plan: {self._plan_words} (robot at {L(n)})"
+            return f"replan #{ev.old} from {L(n)} (its cost to the goal was {num(ev.g)})"
+        if kind == "block":
+            return f"{L(n)} is blocked"
+        if kind == "free":
+            return f"{L(n)} is free again"
+        if kind == "cost":
+            return f"c({L(n)} → {L(ev.parent)}): {num(ev.old)} → {num(ev.g)}"
+        if kind == "done":
+            if ev.g == INF:
+                return f"done after {ev.old} expansions: the goal cannot be reached from {L(n)}"
+            return f"done after {ev.old} expansions: path cost {num(ev.g)} from {L(n)}"
+        return self._describe(ev) or f"{kind} {L(n)}"
+
+    _plan_words = "search backwards from the goal towards the robot"
+
+    def _describe(self, ev: Event) -> str | None:
+        return None
+
+    def sentence(self, step: int) -> str:
+        """The events of one step as one sentence."""
+        return "; ".join(self.describe(ev) for ev in self.step_events(step))
+
+
+class DStarTrace(ReplanTrace):
+    """D*'s trace: its replay keeps h, k, the tags, the back-pointers and OPEN."""
+
+    _plan_words = "search backwards from the goal until the robot's node is CLOSED"
+
+    def _fresh_values(self) -> dict:
+        return {"h": {}, "k": {}, "tag": {}, "b": {}, "queue": {}, "counter": count()}
+
+    def _apply(self, values: dict, ev: Event, touched: dict) -> None:
+        h, k, tag, b, queue = (values[name] for name in ("h", "k", "tag", "b", "queue"))
+        kind, n = ev.kind, ev.node
+        if kind == "insert":
+            old_key = queue.get(n)
+            if tag.get(n) != OPEN or old_key is None or old_key[0] != ev.g:
+                queue[n] = (ev.g, next(values["counter"]))
+            tag[n] = OPEN
+            k[n] = ev.g
+            h[n] = ev.h
+            if ev.parent is not None:  # the goal has no back-pointer
+                b[n] = ev.parent
+            touched[n] = None
+        elif kind == "expand":
+            tag[n] = CLOSED
+            queue.pop(n, None)
+            touched[n] = None
+        elif kind == "improve":
+            h[n] = ev.g
+            b[n] = ev.parent
+            touched[n] = None
+
+    def _state(self, values: dict, succ, limit: int, common: dict) -> DStarState:
+        h, k = values["h"], values["k"]
+        order = sorted(values["queue"].items(), key=lambda kv: kv[1])
+        path = follow_pointers(values["b"], common["robot"], self.goal, h, limit)
+        open_ = [(n, k[n], h[n]) for n, _ in order]
+        return DStarState(path=path, cost=path_cost(succ, path), h=h, k=k, tag=values["tag"],
+                          b=values["b"], open=open_, k_min=open_[0][1] if open_ else INF,
+                          **common)
+
+    def _describe(self, ev: Event) -> str | None:
+        L, kind, n = self.label, ev.kind, ev.node
+        if kind == "move":
+            return f"robot moves {L(ev.parent)} → {L(n)}"
+        if kind == "insert":
+            state = "RAISE" if ev.g < ev.h else "LOWER"
+            via = f", b = {L(ev.parent)}" if ev.parent is not None else ""
+            old = "NEW" if ev.old is None else f"h {num(ev.old)}"
+            return f"{L(n)} on OPEN ({old} → h = {num(ev.h)}, k = {num(ev.g)}: {state}{via})"
+        if kind == "expand":
+            return f"take {L(n)} off OPEN (k = {num(ev.g)}, h = {num(ev.h)})"
+        if kind == "raise":
+            return f"{L(n)} is a RAISE state (k = {num(ev.g)} < h = {num(ev.h)}): its cost went up"
+        if kind == "improve":
+            return f"{L(n)}: h {num(ev.old)} → {num(ev.g)} through {L(ev.parent)}"
+        if kind == "lower":
+            return f"{L(n)} is a LOWER state (k = h = {num(ev.h)}): pass it on to the neighbours"
+        return None
+
+
+class DStarLiteTrace(ReplanTrace):
+    """D* Lite's trace: its replay keeps g, rhs, the queue U and km."""
+
+    def _fresh_values(self) -> dict:
+        return {"g": {}, "rhs": {}, "queue": {}, "km": 0.0, "counter": count()}
+
+    def _apply(self, values: dict, ev: Event, touched: dict) -> None:
+        g, rhs, queue = values["g"], values["rhs"], values["queue"]
+        kind, n = ev.kind, ev.node
+        if kind == "move":
+            values["km"] = ev.g
+        elif kind == "update":
+            if ev.h != rhs.get(n, INF):
+                touched[n] = None
+            _set_finite(g, n, ev.g)
+            _set_finite(rhs, n, ev.h)
+            if ev.old is None:
+                queue.pop(n, None)
+            elif n not in queue or queue[n][0] != ev.old:
+                queue[n] = (ev.old, next(values["counter"]))
+        elif kind == "expand":
+            _set_finite(g, n, ev.g)
+            if ev.g != INF:  # overconsistent: U.Remove(u); underconsistent u stays in U
+                queue.pop(n, None)
+            touched[n] = None
+        elif kind == "requeue":
+            queue[n] = (ev.old, next(values["counter"]))
+
+    def _state(self, values: dict, succ, limit: int, common: dict) -> DStarLiteState:
+        g = values["g"]
+        order = sorted(values["queue"].items(), key=lambda kv: kv[1])
+        path, cost = descend(succ, g, common["robot"], self.goal, limit)
+        return DStarLiteState(path=path, cost=cost, g=g, rhs=values["rhs"],
+                              open=[(n, key) for n, (key, _) in order], km=values["km"],
+                              **common)
+
+    def _describe(self, ev: Event) -> str | None:
+        L, kind, n = self.label, ev.kind, ev.node
+        if kind == "move":
+            return f"robot moves {L(ev.parent)} → {L(n)} (km {num(ev.old)} → {num(ev.g)})"
+        if kind == "update":
+            key = "consistent, not queued" if ev.old is None else f"key {key_text(ev.old)}"
+            return f"UpdateVertex({L(n)}): g = {num(ev.g)}, rhs = {num(ev.h)}, {key}"
+        if kind == "expand":
+            if ev.g == INF:
+                return (f"expand {L(n)}: underconsistent (g = {num(ev.old)} < rhs = {num(ev.h)}): "
+                        "g ← ∞")
+            return f"expand {L(n)}: overconsistent (g = {num(ev.old)} > rhs): g ← {num(ev.g)}"
+        if kind == "requeue":
+            return f"{L(n)}: its key is out of date, queued again with {key_text(ev.old)}"
+        return None
