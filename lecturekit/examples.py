@@ -20,6 +20,7 @@ from functools import cache
 from importlib import resources
 from typing import Any
 
+from lecturekit._validate import boolean
 from lecturekit.graphs import Graph
 from lecturekit.grids import GridMap
 
@@ -87,6 +88,8 @@ def astar_sg(admissible: bool = False) -> Example:
 
     ``admissible=True`` uses h(D) = 2 instead, which gives the same trace.
     """
+    admissible = boolean("admissible", admissible,
+                         "pass admissible=True for h(D) = 2, or False for the lecture's h(D) = 6")
     return _example("ex2_astar_SG", {"D": 2} if admissible else None)
 
 

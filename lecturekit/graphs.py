@@ -18,9 +18,14 @@ Examples
 from __future__ import annotations
 
 import math
+import numbers
+import sys
 from collections.abc import Hashable, Iterable, Mapping
 from typing import Any
 
+import numpy as np
+
+from lecturekit._validate import boolean, finite, is_real, items, mapping, shown
 from lecturekit.errors import EdgeCostError, HeuristicError, InvalidInputError, NodeNotFoundError
 
 
@@ -68,17 +73,110 @@ __all__ = ["Graph"]
 
 Node = Hashable
 
+#: The largest cost of a path, and the largest heuristic value, a search accepts:
+#: with g and h each at most half the largest float, g + h never overflows to inf.
+LARGEST = sys.float_info.max / 2
+
 
 def _as_cost(u: Node, v: Node, w: Any) -> float:
-    """Return ``w`` as a float, refusing anything that is not a number or is NaN."""
-    if isinstance(w, bool) or not isinstance(w, (int, float)) and not hasattr(w, "__float__"):
+    """Return ``w`` as a float, refusing anything that is not a number, NaN or -inf."""
+    if not is_real(w):
         raise EdgeCostError(
-            f"edge {u!r}-{v!r} has cost {w!r}, which is not a number; give a number such as 1 or 2.5"
+            f"edge {shown(u)}-{shown(v)} has cost {shown(w)}, which is not a number; "
+            "give a number such as 1 or 2.5"
         )
-    w = float(w)
+    try:
+        w = float(w)
+    except OverflowError:  # an int beyond float range, e.g. 10**400
+        raise EdgeCostError(
+            f"edge {shown(u)}-{shown(v)} has cost {shown(w)}, too large to compute with; "
+            "scale all the costs down (divide them by the same number)"
+        ) from None
     if math.isnan(w):
-        raise EdgeCostError(f"edge {u!r}-{v!r} has cost nan; give a real number such as 1 or 2.5")
+        raise EdgeCostError(
+            f"edge {shown(u)}-{shown(v)} has cost nan; give a real number such as 1 or 2.5"
+        )
+    if w == -math.inf:
+        raise EdgeCostError(
+            f"edge {shown(u)}-{shown(v)} has cost -inf; give a finite number "
+            "(math.inf blocks an edge)"
+        )
     return w
+
+
+def _check_node(n: Any) -> None:
+    """Refuse what cannot be a node: None, a bool, NaN, anything unhashable."""
+    if n is None:
+        raise InvalidInputError("None cannot be a node; use a string, number or tuple")
+    if isinstance(n, (bool, np.bool_)):
+        raise InvalidInputError(
+            f"{n!r} cannot be a node (True and False are equal to 1 and 0); "
+            "use a string, number or tuple"
+        )
+    try:
+        hash(n)
+    except TypeError:
+        hint = ""
+        if isinstance(n, list):
+            hint = f" (a list cannot be a node: write the tuple {shown(tuple(n))})"
+        raise InvalidInputError(
+            f"node {shown(n)} cannot be used as a node because it is unhashable{hint}; "
+            "use a string, number or tuple"
+        ) from None
+    if isinstance(n, numbers.Real) and not isinstance(n, numbers.Integral) and math.isnan(n):
+        raise InvalidInputError(
+            "nan cannot be a node (it is not equal to itself, so it could never be found); "
+            "use a string, number or tuple"
+        )
+
+
+def heuristic_value(node: Any, value: Any, *, returned: bool = False) -> float:
+    """``value`` as a heuristic value (a float, 0 <= h <= :data:`LARGEST`), or a
+    :class:`HeuristicError` that names the node and shows the value.
+
+    ``returned=True`` words it for a value a heuristic *function* returned.
+    """
+    where = f"h({shown(node)})"
+    if not is_real(value):
+        if returned:
+            raise HeuristicError(
+                f"{where} returned {shown(value)}; the heuristic must return a number >= 0"
+            )
+        raise HeuristicError(f"{where} = {shown(value)} is not a number; give a number >= 0")
+    try:
+        h = float(value)
+    except OverflowError:  # an int beyond float range, e.g. 10**400 (or below it)
+        h = sys.float_info.max if value > 0 else -1.0
+    if math.isnan(h) or h < 0 or h == math.inf:
+        raise HeuristicError(
+            f"{where} = {shown(value)}; a heuristic value must be finite and >= 0"
+        )
+    if h > LARGEST:
+        raise HeuristicError(
+            f"{where} = {shown(value)} is too large: g + h could overflow to inf; "
+            "scale the heuristic (and the costs) down"
+        )
+    return h
+
+
+def checked_heuristic(fn, decode) -> Any:
+    """``h(i) = fn(decode(i))``, refusing anything but a number 0 <= h <= :data:`LARGEST`.
+
+    The check is a type test and one comparison when ``fn`` returns a float or
+    an int (the usual cases); anything else takes the slow path
+    (:func:`heuristic_value`), which refuses it or converts it (numpy numbers).
+    """
+
+    def h(i):
+        value = fn(decode(i))
+        kind = value.__class__
+        if kind is float and 0.0 <= value <= LARGEST:
+            return value
+        if kind is int and 0 <= value <= LARGEST:
+            return float(value)
+        return heuristic_value(decode(i), value, returned=True)
+
+    return h
 
 
 class Graph:
@@ -88,16 +186,21 @@ class Graph:
     ----------
     directed : bool
         If False (the default) every edge can be travelled both ways at the same cost.
+        Only True or False (numpy's too): ``directed="no"`` is refused, not read as True.
 
     Notes
     -----
     Neighbours are kept in insertion order; searches look at them in that order.
+    An edge of cost ``math.inf`` is blocked: BFS and DFS never cross it, and
+    Dijkstra and A* refuse the graph (remove the edge instead).
     Optional data travels with the graph: ``positions`` (node -> (x, y), for
     drawing) and ``heuristic`` (node -> estimated cost to the goal, for A*).
     """
 
     def __init__(self, directed: bool = False) -> None:
-        self.directed = bool(directed)
+        self.directed = boolean(
+            "directed", directed,
+            "pass directed=True for one-way edges, or False (the default) for two-way ones")
         self._succ: dict[Node, dict[Node, float]] = {}
         self._pred: dict[Node, dict[Node, float]] = {}
         self.positions: dict[Node, tuple[float, float]] = {}
@@ -118,23 +221,35 @@ class Graph:
         """Build a graph from ``(u, v, cost)`` triples (``(u, v)`` means cost 1).
 
         ``nodes`` adds nodes first (isolated ones too) and fixes their order.
+        An edge listed twice must have the same cost both times (an error says
+        which edge otherwise).
 
         >>> g = Graph.from_edges([("S", "A", 1)], heuristic={"S": 1, "A": 0}, directed=True)
         >>> g.directed, g.heuristic["S"], list(g.neighbors("A"))
         (True, 1.0, [])
         """
         g = cls(directed=directed)
-        for n in nodes or ():
-            g.add_node(n)
+        if nodes is not None:
+            for n in items("nodes", nodes, "pass a list of nodes, e.g. nodes=['A', 'B']"):
+                g.add_node(n)
+        edges = items("edges", edges, "pass a list of (u, v) or (u, v, cost) tuples, e.g. "
+                      "[('A', 'B', 2)] (for a dict of neighbour lists use Graph.from_adjacency)")
         for e in edges:
             if not isinstance(e, (tuple, list)) or len(e) not in (2, 3):
                 raise InvalidInputError(
-                    f"edge {e!r} is not a pair or triple; write edges as (u, v) or (u, v, cost)"
+                    f"edge {shown(e)} is not a pair or triple; write edges as (u, v) or (u, v, cost)"
                 )
-            g.add_edge(*e)
-        if positions:
+            u, v = e[0], e[1]
+            w = _as_cost(u, v, e[2]) if len(e) == 3 else 1.0
+            if g.has_edge(u, v) and g._succ[u][v] != w:
+                raise InvalidInputError(
+                    f"edge {shown(u)}-{shown(v)} is listed twice, with costs {g._succ[u][v]:g} "
+                    f"and {w:g}; list each edge once, with the cost you mean"
+                )
+            g.add_edge(u, v, w)
+        if positions is not None:
             g.set_positions(positions)
-        if heuristic:
+        if heuristic is not None:
             g.set_heuristic(heuristic)
         return g
 
@@ -151,18 +266,41 @@ class Graph:
 
         Use this when the neighbour order matters (it fixes the order of ties).
         Undirected adjacency must list every edge from both ends with one cost.
+        Each list is of ``(neighbour, cost)`` pairs, each neighbour once.
 
         >>> g = Graph.from_adjacency({"A": [("C", 1), ("B", 2)], "B": [("A", 2)], "C": [("A", 1)]})
         >>> [v for v, _ in g.neighbors("A")]
         ['C', 'B']
         """
         g = cls(directed=directed)
+        mapping("adjacency", adjacency,
+                "pass {node: [(neighbour, cost), ...]}, e.g. {'A': [('B', 2)], 'B': [('A', 2)]}")
         for u in adjacency:
             g.add_node(u)
         for u, nbrs in adjacency.items():
-            for v, w in nbrs:
+            if isinstance(nbrs, Mapping):
+                fix = "pass the list of (neighbour, cost) pairs, list(d.items()) for a dict d"
+            else:
+                fix = f"give a list of (neighbour, cost) pairs, e.g. {{{shown(u)}: [('B', 1)]}}"
+            nbrs = items(f"the neighbours of {shown(u)}", nbrs, fix)
+            for entry in nbrs:
+                if not isinstance(entry, (tuple, list)) or len(entry) != 2:
+                    raise InvalidInputError(
+                        f"the neighbours of {shown(u)} include {shown(entry)}, which is not a "
+                        "(neighbour, cost) pair; write each as (v, cost), e.g. ('B', 2)"
+                    )
+                v, w = entry
                 g.add_node(v)
                 w = _as_cost(u, v, w)
+                if v == u:
+                    raise InvalidInputError(
+                        f"edge {shown(u)}-{shown(v)} is a loop; an edge must join two nodes"
+                    )
+                if v in g._succ[u]:
+                    raise InvalidInputError(
+                        f"the neighbours of {shown(u)} list {shown(v)} twice; "
+                        "list each neighbour once, with its cost"
+                    )
                 g._succ[u][v] = w
                 g._pred[v][u] = w
         if not directed:
@@ -171,26 +309,23 @@ class Graph:
                     if g._succ[v].get(u) != w:
                         raise InvalidInputError(
                             f"undirected adjacency lists {u!r}->{v!r} with cost {w} but "
-                            f"{v!r}->{u!r} with {g._succ[v].get(u)}; list each edge from both "
-                            "ends with the same cost, or pass directed=True"
+                            + (f"{v!r}->{u!r} with {g._succ[v][u]}" if u in g._succ[v]
+                               else f"not {v!r}->{u!r}")
+                            + "; list each edge from both ends with the same cost, "
+                            "or pass directed=True"
                         )
-        if positions:
+        if positions is not None:
             g.set_positions(positions)
-        if heuristic:
+        if heuristic is not None:
             g.set_heuristic(heuristic)
         return g
 
     def add_node(self, n: Node) -> None:
-        """Add node ``n`` (nothing happens if it is already there)."""
-        try:
-            hash(n)
-        except TypeError:
-            raise InvalidInputError(
-                f"node {n!r} cannot be used as a node because it is unhashable; "
-                "use a string, number or tuple"
-            ) from None
-        if n is None:
-            raise InvalidInputError("None cannot be a node; use a string, number or tuple")
+        """Add node ``n`` (nothing happens if it is already there).
+
+        A node is any hashable value but None, a bool or NaN: a string, number or tuple.
+        """
+        _check_node(n)
         if n not in self._succ:
             self._succ[n] = {}
             self._pred[n] = {}
@@ -199,12 +334,15 @@ class Graph:
     def add_edge(self, u: Node, v: Node, cost: float = 1.0) -> None:
         """Add the edge ``u -> v`` (and ``v -> u`` when undirected) with ``cost``.
 
-        Adding an edge that exists replaces its cost.  Negative or infinite
-        costs are stored (a search that cannot use them says so); NaN is refused.
+        Adding an edge that exists replaces its cost.  Negative costs and
+        ``math.inf`` (a blocked edge) are stored (a search that cannot use them
+        says so); NaN and ``-inf`` are refused.
         """
         w = _as_cost(u, v, cost)
+        _check_node(u)
+        _check_node(v)
         if u == v:
-            raise InvalidInputError(f"edge {u!r}-{v!r} is a loop; an edge must join two nodes")
+            raise InvalidInputError(f"edge {shown(u)}-{shown(v)} is a loop; an edge must join two nodes")
         self.add_node(u)
         self.add_node(v)
         self._succ[u][v] = w
@@ -215,32 +353,39 @@ class Graph:
         self._table = None
 
     def set_positions(self, positions: Mapping[Node, tuple[float, float]]) -> None:
-        """Attach drawing positions ``node -> (x, y)``."""
+        """Attach drawing positions ``node -> (x, y)`` (finite numbers)."""
+        mapping("positions", positions, "pass {node: (x, y), ...}, e.g. {'A': (0, 0)}")
+        checked = {}
         for n, p in positions.items():
-            self._require(n, "positions")
-            try:
-                x, y = (float(c) for c in p)
-            except (TypeError, ValueError):
+            self._require(n, "the positions' node")
+            ok = (isinstance(p, (tuple, list, np.ndarray)) and np.ndim(p) == 1 and len(p) == 2
+                  and all(is_real(c) for c in p))
+            if ok:
+                try:
+                    x, y = float(p[0]), float(p[1])
+                except OverflowError:
+                    ok = False
+                else:
+                    ok = math.isfinite(x) and math.isfinite(y)
+            if not ok:
                 raise InvalidInputError(
-                    f"position of {n!r} is {p!r}; give an (x, y) pair of numbers"
-                ) from None
-            self.positions[n] = (x, y)
+                    f"position of {shown(n)} is {shown(p)}; give an (x, y) pair of finite numbers"
+                )
+            checked[n] = (x, y)
+        self.positions.update(checked)
 
     def set_heuristic(self, heuristic: Mapping[Node, float]) -> None:
         """Attach a heuristic table ``node -> estimated cost to the goal``."""
         self.heuristic.update(self._checked_table(heuristic))
 
     def _checked_table(self, heuristic: Mapping[Node, float]) -> dict[Node, float]:
+        mapping("the heuristic", heuristic,
+                "pass a table {node: estimated cost to the goal}, e.g. {'A': 3, 'G': 0}",
+                error=HeuristicError)
         table = {}
         for n, h in heuristic.items():
-            self._require(n, "the heuristic")
-            try:
-                hv = float(h)
-            except (TypeError, ValueError):
-                raise HeuristicError(f"h({n!r}) = {h!r} is not a number; give a number >= 0") from None
-            if not math.isfinite(hv) or hv < 0:
-                raise HeuristicError(f"h({n!r}) = {h!r}; a heuristic value must be finite and >= 0")
-            table[n] = hv
+            self._require(n, "the heuristic table's node")
+            table[n] = heuristic_value(n, h)
         return table
 
     # ------------------------------------------------------------------ reading
@@ -252,24 +397,34 @@ class Graph:
         """The ``(u, cost)`` pairs entering ``v`` (the same as neighbours when undirected)."""
         return self._pred[self._require(v, "node")].items()
 
-    # the searches' fast path: on a Graph a node is its own internal number (no checks)
+    # the searches' fast path: on a Graph a node is its own internal number
+    # (no checks on the way in; an unknown node still gets the library's error)
     def index_neighbors(self, u: Node):
-        return self._succ[u].items()
+        try:
+            return self._succ[u].items()
+        except (KeyError, TypeError):
+            raise self._missing(u, "node") from None
 
     def index_predecessors(self, v: Node):
-        return self._pred[v].items()
+        try:
+            return self._pred[v].items()
+        except (KeyError, TypeError):
+            raise self._missing(v, "node") from None
 
     def cost(self, u: Node, v: Node) -> float:
         """The cost of the edge ``u -> v``; :class:`NodeNotFoundError` if there is none."""
         try:
             return self._succ[u][v]
-        except KeyError:
+        except (KeyError, TypeError):
             raise NodeNotFoundError(
-                f"there is no edge {u!r} -> {v!r} in this graph; check the edge list"
+                f"there is no edge {shown(u)} -> {shown(v)} in this graph; check the edge list"
             ) from None
 
     def has_edge(self, u: Node, v: Node) -> bool:
-        return u in self._succ and v in self._succ[u]
+        try:
+            return u in self._succ and v in self._succ[u]
+        except TypeError:  # unhashable: not a node, so no edge
+            return False
 
     @property
     def nodes(self) -> list[Node]:
@@ -319,18 +474,25 @@ class Graph:
         return i
 
     def move_table(self) -> MoveTable:
-        """The graph's edges as a :class:`MoveTable` (numbered in insertion order)."""
+        """The graph's edges as a :class:`MoveTable` (numbered in insertion order).
+
+        An edge of cost ``math.inf`` is blocked: it is left out, so BFS and DFS
+        (which read no costs) never cross it; Dijkstra and A* refuse such a graph.
+        """
         if self._table is None:
             names = list(self._succ)
             ids = {n: k for k, n in enumerate(names)}
-            moves = [tuple((ids[v] - k, w) for v, w in self._succ[n].items())
+            moves = [tuple((ids[v] - k, w) for v, w in self._succ[n].items() if w != math.inf)
                      for k, n in enumerate(names)]
             self._table = MoveTable(range(len(names)), moves, names.__getitem__, names)
         return self._table
 
     def adjacent(self, u: Node):
         """Edges out of ``u`` with their current cost, ``inf`` included (for replanners)."""
-        return list(self._succ[u].items())
+        try:
+            return list(self._succ[u].items())
+        except (KeyError, TypeError):
+            raise self._missing(u, "node") from None
 
     def node_label(self, n: Node) -> str:
         """How a node is written in sentences and tables."""
@@ -342,25 +504,57 @@ class Graph:
 
     def _require(self, n: Node, role: str) -> Node:
         if n not in self:
-            names = ", ".join(map(repr, list(self._succ)[:12]))
-            more = ", ..." if len(self) > 12 else ""
-            raise NodeNotFoundError(
-                f"{role} {n!r} is not a node of this graph; the nodes are {names}{more}"
-            )
+            raise self._missing(n, role)
         return n
 
-    def check_costs(self, algorithm: str) -> None:
-        """Raise :class:`EdgeCostError` if any edge cost is negative or infinite."""
+    def _missing(self, n: Node, role: str) -> NodeNotFoundError:
+        """The error for ``n``, which is not a node (the nodes there are, and a hint)."""
+        if not self._succ:
+            return NodeNotFoundError(
+                f"{role} {shown(n)} is not a node of this graph, which has no nodes yet; "
+                "add edges first, e.g. Graph.from_edges([('A', 'B', 1)])"
+            )
+        names = ", ".join(map(shown, list(self._succ)[:12]))
+        more = ", ..." if len(self) > 12 else ""
+        hint = ""
+        if isinstance(n, list) and tuple(n) in self:
+            hint = f" (a list is never a node: write the tuple {shown(tuple(n))})"
+        return NodeNotFoundError(
+            f"{role} {shown(n)} is not a node of this graph{hint}; the nodes are {names}{more}"
+        )
+
+    def check_costs(self, algorithm: str, *, sums_only: bool = False) -> None:
+        """Raise :class:`EdgeCostError` if any edge cost is negative or infinite, or so
+        large that the cost of a path could overflow to inf.
+
+        ``sums_only=True`` (BFS, DFS, which only add the costs up along the path
+        they find) refuses only the last: finite costs so large that a sum of
+        ``len(graph) - 1`` of them could pass :data:`LARGEST`.
+        """
+        n = max(len(self), 1)
+        limit = LARGEST / n  # a path has at most n - 1 edges: its cost stays <= LARGEST
         for u, nbrs in self._succ.items():
             for v, w in nbrs.items():
-                if w < 0 or math.isinf(w):
+                if sums_only:
+                    if w == math.inf or -limit <= w <= limit:
+                        continue
+                elif 0 <= w <= limit:
+                    continue
+                elif w < 0 or w == math.inf:
                     raise EdgeCostError(
-                        f"edge {u!r}-{v!r} has cost {w}; {algorithm} needs finite costs >= 0 "
+                        f"edge {shown(u)}-{shown(v)} has cost {w}; {algorithm} needs finite costs >= 0 "
                         "(remove the edge instead of giving it an infinite cost)"
                     )
+                raise EdgeCostError(
+                    f"edge {shown(u)}-{shown(v)} has cost {w:g}, so large that the cost of a path "
+                    f"through this graph's {n} nodes could overflow to inf (the largest float is "
+                    f"{sys.float_info.max:.4g}); scale all the costs down (divide every cost by the "
+                    "same number: the cheapest path stays the same)"
+                )
 
     def heuristic_function(self, goal: Node, table: Mapping[Node, float] | None = None):
         """``h(node)`` from ``table`` (default: the graph's own); every node needs a value."""
+        self._require(goal, "goal")
         table = self.heuristic if table is None else self._checked_table(table)
         missing = [n for n in self._succ if n not in table]
         if missing:
@@ -397,21 +591,40 @@ class Graph:
 
         Edge costs come from the ``weight`` attribute (``default`` if absent);
         node attributes ``pos`` and ``h`` become positions and heuristic.
+        A multigraph (``MultiGraph``, ``MultiDiGraph``) keeps, of each set of
+        parallel edges, the **cheapest**: the only one a cheapest path can use.
 
         >>> import networkx as nx
         >>> G = nx.path_graph(3)
         >>> Graph.from_networkx(G).cost(1, 2)
         1.0
+        >>> M = nx.MultiGraph([("a", "b", {"weight": 10}), ("a", "b", {"weight": 100})])
+        >>> Graph.from_networkx(M).cost("a", "b")
+        10.0
         """
-        if G.is_multigraph():
+        import networkx as nx
+
+        if not isinstance(G, nx.Graph):
             raise InvalidInputError(
-                "multigraphs are not supported; convert with networkx.Graph(G) (keeps one edge per pair)"
+                f"from_networkx needs a networkx graph, got {shown(G)}; pass e.g. networkx.Graph() "
+                "with edges added, or build the graph with Graph.from_edges([...])"
             )
+        if not isinstance(weight, str):
+            raise InvalidInputError(
+                f"weight must be the name of an edge attribute, got {shown(weight)}; "
+                "pass a string such as weight='weight'"
+            )
+        default = finite("default", default,
+                         "give the cost of an edge that has no weight attribute, e.g. default=1")
         g = cls(directed=G.is_directed())
         for n in G.nodes:
             g.add_node(n)
+        multi = G.is_multigraph()
         for u, v, data in G.edges(data=True):
-            g.add_edge(u, v, data.get(weight, default))
+            w = _as_cost(u, v, data.get(weight, default))
+            if multi and g.has_edge(u, v) and g._succ[u][v] <= w:
+                continue  # a parallel edge no cheaper than the one kept
+            g.add_edge(u, v, w)
         pos = {n: d["pos"] for n, d in G.nodes(data=True) if "pos" in d}
         h = {n: d["h"] for n, d in G.nodes(data=True) if "h" in d}
         if pos:

@@ -32,13 +32,15 @@ from __future__ import annotations
 
 import functools
 import math
+import numbers
 import textwrap
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 
 import numpy as np
 
+from lecturekit._validate import accepts, boolean, finite, integer, is_real, items, shown
 from lecturekit.errors import BlockedCellError, HeuristicError, InvalidInputError, NodeNotFoundError
-from lecturekit.graphs import MoveTable
+from lecturekit.graphs import MoveTable, checked_heuristic, heuristic_value
 
 __all__ = ["GridMap", "HEURISTICS", "SQRT2"]
 
@@ -47,6 +49,46 @@ SQRT2 = math.sqrt(2.0)
 Cell = tuple[int, int]
 
 HEURISTICS = ("manhattan", "euclidean", "octile", "chebyshev", "zero")
+
+#: the most cells GridMap.random makes (a larger map would not fit a student's memory)
+MAX_RANDOM_CELLS = 10**7
+
+
+def _as_cell(cell) -> Cell | None:
+    """``cell`` as ``(row, col)`` ints if it is a pair of whole numbers, else None.
+
+    A tuple, a list or a numpy array of two integers (numpy's too); never bools
+    or floats.  (Whether it lies on the grid is for the caller to check.)
+    """
+    if isinstance(cell, np.ndarray):
+        if cell.shape != (2,) or cell.dtype.kind not in "iu":
+            return None
+        return (int(cell[0]), int(cell[1]))
+    if not isinstance(cell, (tuple, list)) or len(cell) != 2:
+        return None
+    r, c = cell
+    if r.__class__ is int and c.__class__ is int:  # the usual case, one test
+        return (r, c)
+    for v in (r, c):
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, (numbers.Integral, np.integer)):
+            return None
+    return (int(r), int(c))
+
+
+def _zero_or_one(x) -> bool:
+    """True for True/False and for the numbers 0 and 1 (never a string)."""
+    return isinstance(x, (bool, np.bool_)) or is_real(x) and (x == 0 or x == 1)
+
+
+def _check_connectivity(connectivity) -> int:
+    if (isinstance(connectivity, (bool, np.bool_))
+            or not isinstance(connectivity, (numbers.Integral, np.integer))
+            or connectivity not in (4, 8)):
+        raise InvalidInputError(
+            f"connectivity must be 4 or 8, got {shown(connectivity)}; "
+            "4: side moves only, 8: diagonal moves too"
+        )
+    return int(connectivity)
 
 
 class GridMap:
@@ -71,22 +113,38 @@ class GridMap:
         start: Cell | None = None,
         goal: Cell | None = None,
     ) -> None:
-        occ = np.asarray(occupancy)
+        if isinstance(occupancy, str):
+            raise InvalidInputError(
+                f"occupancy must be a 2-D array, got the string {shown(occupancy)}; "
+                "for a text map use GridMap.from_text(...)"
+            )
+        try:
+            occ = np.asarray(occupancy)
+        except (ValueError, TypeError):  # ragged rows: numpy cannot make an array of them
+            raise InvalidInputError(
+                f"occupancy must be a rectangular 2-D array, got {shown(occupancy)}, whose rows "
+                "have different lengths; give every row the same number of cells"
+            ) from None
         if occ.ndim != 2 or occ.size == 0:
             raise InvalidInputError(
                 f"occupancy must be a non-empty 2-D array, got shape {occ.shape}; "
                 "give rows of True (obstacle) / False (free)"
             )
         if occ.dtype != bool:
-            if not np.isin(occ, (0, 1)).all():
+            if occ.dtype.kind not in "iuf":  # strings, objects: look at each value
+                bad = [x for x in occ.flat if not _zero_or_one(x)][:1]
+                if bad:
+                    bad = bad[0].item() if isinstance(bad[0], np.generic) else bad[0]
+                    raise InvalidInputError(
+                        f"occupancy must hold only True/False (or 1/0); found the value {shown(bad)}"
+                    )
+            elif not np.isin(occ, (0, 1)).all():
                 raise InvalidInputError(
                     "occupancy must hold only True/False (or 1/0); "
-                    f"found the value {occ[~np.isin(occ, (0, 1))].flat[0]!r}"
+                    f"found the value {shown(occ[~np.isin(occ, (0, 1))].flat[0].item())}"
                 )
             occ = occ.astype(bool)
-        if connectivity not in (4, 8):
-            raise InvalidInputError(f"connectivity must be 4 or 8, got {connectivity!r}")
-        self.connectivity = int(connectivity)
+        self.connectivity = _check_connectivity(connectivity)
         self._occ = occ.copy()
         self._occ.flags.writeable = False
         rows, cols = occ.shape
@@ -111,12 +169,28 @@ class GridMap:
     def from_text(cls, text: str, connectivity: int = 4) -> GridMap:
         """Parse a small text map: ``#`` wall, ``.`` free, ``S`` start, ``G`` goal.
 
-        Leading blank lines and common indentation are ignored.
+        Blank lines before and after the map (those of a triple-quoted string)
+        and common indentation are ignored; a blank line *between* rows is an
+        error (it would silently drop a row).
         """
         if not isinstance(text, str):
             raise InvalidInputError(f"from_text needs a string map, got {type(text).__name__}")
-        lines = [ln.rstrip() for ln in textwrap.dedent(text).strip("\n").splitlines()]
-        lines = [ln for ln in lines if ln.strip()]
+        connectivity = _check_connectivity(connectivity)
+        lines = [ln.rstrip() for ln in textwrap.dedent(text).splitlines()]
+        first = 0
+        while first < len(lines) and not lines[first].strip():
+            first += 1
+        last = len(lines)
+        while last > first and not lines[last - 1].strip():
+            last -= 1
+        for k in range(first, last):
+            if not lines[k].strip():
+                raise InvalidInputError(
+                    f"line {k + 1} of the map text is blank (between rows {k - first - 1} and "
+                    f"{k - first} of the map); remove the blank line, or fill the row with "
+                    "'.' (free) and '#' (wall)"
+                )
+        lines = lines[first:last]
         if not lines:
             raise InvalidInputError("the map is empty; write rows of '#' (wall) and '.' (free)")
         width = len(lines[0])
@@ -148,12 +222,31 @@ class GridMap:
     @classmethod
     def random(cls, rows: int, cols: int, density: float = 0.25, seed: int = 0,
                connectivity: int = 4, keep_free: Iterable[Cell] = ()) -> GridMap:
-        """A seeded random map with about ``density`` of the cells blocked."""
+        """A seeded random map with about ``density`` of the cells blocked.
+
+        ``rows``, ``cols`` : whole numbers >= 1 (at most :data:`MAX_RANDOM_CELLS`
+        cells); ``density`` in [0, 1); ``seed`` a whole number >= 0 (the same
+        seed gives the same map); ``keep_free`` a list of cells left free.
+        """
+        rows = integer("rows", rows, "give the number of rows, e.g. 10", minimum=1)
+        cols = integer("cols", cols, "give the number of columns, e.g. 10", minimum=1)
+        if rows * cols > MAX_RANDOM_CELLS:
+            raise InvalidInputError(
+                f"rows * cols = {rows * cols} cells is more than GridMap.random makes "
+                f"({MAX_RANDOM_CELLS}); choose a smaller map"
+            )
+        density = finite("density", density, "give the share of blocked cells, e.g. 0.25")
         if not 0 <= density < 1:
-            raise InvalidInputError(f"density must be in [0, 1), got {density!r}")
+            raise InvalidInputError(
+                f"density must be in [0, 1), got {density!r}; give the share of blocked cells, e.g. 0.25"
+            )
+        seed = integer("seed", seed, "give a whole number such as seed=0 (the same seed gives "
+                       "the same map)", minimum=0)
+        connectivity = _check_connectivity(connectivity)
+        keep = _cell_list("keep_free", keep_free, (rows, cols))
         rng = np.random.default_rng(seed)
         occ = rng.random((rows, cols)) < density
-        for r, c in keep_free:
+        for r, c in keep:
             occ[r, c] = False
         return cls(occ, connectivity)
 
@@ -177,7 +270,11 @@ class GridMap:
         return self._occ
 
     def index(self, cell: Cell) -> int:
-        """Flat index of ``(row, col)`` in the padded grid (no checks)."""
+        """Flat index of ``(row, col)`` in the padded grid.
+
+        No checks (the searches' fast path): give it cells that
+        :meth:`require_free` or :meth:`in_bounds` accepted.
+        """
         return (cell[0] + 1) * self._w + cell[1] + 1
 
     def node(self, i: int) -> Cell:
@@ -186,26 +283,32 @@ class GridMap:
         return (r - 1, c - 1)
 
     def in_bounds(self, cell) -> bool:
-        return (
-            isinstance(cell, (tuple, list)) and len(cell) == 2
-            and all(isinstance(v, (int, np.integer)) and not isinstance(v, bool) for v in cell)
-            and 0 <= cell[0] < self.shape[0] and 0 <= cell[1] < self.shape[1]
-        )
+        """True if ``cell`` is a ``(row, col)`` pair of whole numbers on the grid
+        (negative numbers are off the grid: they never count from the end)."""
+        cell = _as_cell(cell)
+        return (cell is not None
+                and 0 <= cell[0] < self.shape[0] and 0 <= cell[1] < self.shape[1])
 
     def is_free(self, cell: Cell) -> bool:
-        return self.in_bounds(cell) and not self._occ[cell[0], cell[1]]
+        """True if ``cell`` is on the grid and not an obstacle."""
+        cell = _as_cell(cell)
+        return (cell is not None and 0 <= cell[0] < self.shape[0] and 0 <= cell[1] < self.shape[1]
+                and not self._occ[cell])
 
     def require_node(self, cell, role: str) -> Cell:
         """Return ``cell`` as a tuple if it is a free cell of the grid, else raise."""
         return self.require_free(cell, role)
 
+    def require_cell(self, cell, role: str) -> Cell:
+        """Return ``cell`` as a ``(row, col)`` tuple if it is on the grid (free or not), else raise."""
+        checked = _as_cell(cell)
+        if checked is None or not self.in_bounds(checked):
+            raise NodeNotFoundError(_not_a_cell(role, cell, self.shape))
+        return checked
+
     def require_free(self, cell, role: str) -> Cell:
-        if not self.in_bounds(cell):
-            raise NodeNotFoundError(
-                f"{role} {cell!r} is not a cell of this {self.shape[0]}x{self.shape[1]} grid; "
-                f"give (row, col) with 0 <= row < {self.shape[0]} and 0 <= col < {self.shape[1]}"
-            )
-        cell = (int(cell[0]), int(cell[1]))
+        """Return ``cell`` as a ``(row, col)`` tuple if it is a free cell, else raise."""
+        cell = self.require_cell(cell, role)
         if self._occ[cell]:
             raise BlockedCellError(
                 f"{role} {cell} is inside an obstacle; choose a free cell ('.' in the map)"
@@ -315,15 +418,17 @@ class GridMap:
         return out
 
     def set_blocked(self, cells: Iterable[Cell], blocked: bool = True) -> list[Cell]:
-        """Mark cells as obstacles (or free them); return those whose state changed."""
+        """Mark cells as obstacles (or free them); return those whose state changed.
+
+        ``cells`` is a list of ``(row, col)`` cells (a numpy array of shape
+        ``(k, 2)`` too); every cell is checked before any changes.
+        """
+        blocked = boolean("blocked", blocked,
+                          "pass blocked=True to make the cells obstacles, False to free them")
+        cells = _cell_list("cells", cells, self.shape, "set_blocked")
         changed = []
         occ = self._occ.copy()
         for cell in cells:
-            if not self.in_bounds(cell):
-                raise NodeNotFoundError(
-                    f"cell {cell!r} is outside this {self.shape[0]}x{self.shape[1]} grid"
-                )
-            cell = (int(cell[0]), int(cell[1]))
             if bool(occ[cell]) != blocked:
                 occ[cell] = blocked
                 self._free[self.index(cell)] = 0 if blocked else 1
@@ -340,23 +445,38 @@ class GridMap:
                     self._mask[i] = self._mask_at(i)
         return changed
 
-    def check_costs(self, algorithm: str) -> None:
+    def check_costs(self, algorithm: str, *, sums_only: bool = False) -> None:
         """Grid costs are always 1 or √2: nothing to check."""
 
     def heuristic_function(self, goal: Cell, heuristic="default") -> Callable[[int], float]:
-        """``h(flat index)`` for ``goal``: a name, a callable on cells, or a table of cells."""
+        """``h(flat index)`` for ``goal``: a name, a callable on cells, or a table of cells.
+
+        A table ``{(row, col): h}`` needs a value for every free cell; every
+        value (a table's, or what a function returns) must be a finite number >= 0.
+        """
+        goal = self.require_cell(goal, "goal")
         gi = self.index(goal)
         gr, gc = divmod(gi, self._w)
         w = self._w
-        if heuristic in ("default", None):
+        if heuristic is None or isinstance(heuristic, str) and heuristic == "default":
             heuristic = "manhattan" if self.connectivity == 4 else "octile"
-        if callable(heuristic):
-            fn = heuristic
-            node = self.node
-            return lambda i: float(fn(node(i)))
-        if isinstance(heuristic, dict):
-            node = self.node
-            return lambda i: float(heuristic.get(node(i), 0.0))
+        if isinstance(heuristic, str):
+            if heuristic not in HEURISTICS:
+                raise HeuristicError(
+                    f"unknown grid heuristic {shown(heuristic)}; choose one of {', '.join(HEURISTICS)} "
+                    "or pass a function of a (row, col) cell"
+                )
+        elif isinstance(heuristic, Mapping):
+            return self._heuristic_table(heuristic).__getitem__
+        elif callable(heuristic):
+            accepts("the heuristic", heuristic, 1,
+                    "write it as def h(cell): r, c = cell; return ...", error=HeuristicError)
+            return checked_heuristic(heuristic, self.node)
+        else:
+            raise HeuristicError(
+                f"heuristic {shown(heuristic)} is not a name, table or function; use one of "
+                f"{', '.join(HEURISTICS)}, a table {{(row, col): h}} or a function h((row, col))"
+            )
         if heuristic == "zero":
             return lambda i: 0.0
         # Speed: |row - goal row| and |col - goal col| looked up in two short tables
@@ -382,13 +502,40 @@ class GridMap:
                 return dr + k * dc if dr > dc else dc + k * dr
 
             return octile
-        raise HeuristicError(
-            f"unknown grid heuristic {heuristic!r}; choose one of {', '.join(HEURISTICS)} "
-            "or pass a function of a (row, col) cell"
-        )
+        raise AssertionError(heuristic)  # every name is handled above
 
-    def heuristic_warning(self, heuristic: str) -> str | None:
-        """Why ``heuristic`` may overestimate with these moves, or None if it never does."""
+    def _heuristic_table(self, table: Mapping) -> dict:
+        """A table ``{(row, col): h}`` checked and keyed by flat index."""
+        out = {}
+        for cell, value in table.items():
+            cell = self.require_cell(cell, "the heuristic table's cell")
+            out[self.index(cell)] = heuristic_value(cell, value)
+        missing = [c for c in self.free_cells if self.index(c) not in out]
+        if missing:
+            more = f" and {len(missing) - 8} more" if len(missing) > 8 else ""
+            raise HeuristicError(
+                f"the heuristic table has no value for {', '.join(map(str, missing[:8]))}{more}; "
+                "give h for every free cell (0 for the goal), or use a name such as 'octile' "
+                "or a function h((row, col))"
+            )
+        return out
+
+    def heuristic_warning(self, heuristic) -> str | None:
+        """Why ``heuristic`` may overestimate with these moves, or None if it never does.
+
+        Only a name can be judged here; for a function or a table (which only a
+        search can judge: :func:`~lecturekit.search.check_heuristic`) this is None.
+        """
+        if isinstance(heuristic, str):
+            if heuristic != "default" and heuristic not in HEURISTICS:
+                raise HeuristicError(
+                    f"unknown grid heuristic {shown(heuristic)}; choose one of {', '.join(HEURISTICS)}"
+                )
+        elif not (heuristic is None or callable(heuristic) or isinstance(heuristic, Mapping)):
+            raise HeuristicError(
+                f"heuristic {shown(heuristic)} is not a name, table or function; use one of "
+                f"{', '.join(HEURISTICS)}"
+            )
         if heuristic == "manhattan" and self.connectivity == 8:
             return ("Manhattan distance overestimates when diagonal moves are allowed "
                     "(one diagonal step costs √2 < 2): it is not admissible with 8-connected "
@@ -397,11 +544,29 @@ class GridMap:
 
     # ------------------------------------------------------------------ text and interop
     def to_text(self, path: Iterable[Cell] = (), marks: dict | None = None) -> str:
-        """The map as text (``#``, ``.``, ``S``, ``G``), with ``*`` on ``path`` cells."""
+        """The map as text (``#``, ``.``, ``S``, ``G``), with ``*`` on ``path`` cells.
+
+        ``marks`` is ``{(row, col): character}``, one character each.
+        """
+        path = [] if path is None else _cell_list("path", path, self.shape)
+        if marks is None:
+            marks = {}
+        if not isinstance(marks, Mapping):
+            raise InvalidInputError(
+                f"marks must be a dict {{(row, col): character}}, got {shown(marks)}; e.g. {{(0, 1): 'x'}}"
+            )
+        checked = {}
+        for cell, ch in marks.items():
+            cell = self.require_cell(cell, "marks: cell")
+            if not isinstance(ch, str) or len(ch) != 1:
+                raise InvalidInputError(
+                    f"marks[{cell}] = {shown(ch)}; mark a cell with one character, e.g. 'x'"
+                )
+            checked[cell] = ch
         rows = [["#" if b else "." for b in row] for row in self._occ]
         for r, c in path:
             rows[r][c] = "*"
-        for cell, ch in (marks or {}).items():
+        for cell, ch in checked.items():
             rows[cell[0]][cell[1]] = ch
         if self.start is not None:
             rows[self.start[0]][self.start[1]] = "S"
@@ -419,6 +584,31 @@ class GridMap:
             for j, c in self.index_neighbors(self.index(cell)):
                 G.add_edge(cell, self.node(j), weight=c)
         return G
+
+
+def _not_a_cell(role: str, cell, shape) -> str:
+    rows, cols = shape
+    return (f"{role} {shown(cell)} is not a cell of this {rows}x{cols} grid; "
+            f"give (row, col) with 0 <= row < {rows} and 0 <= col < {cols}")
+
+
+def _cell_list(name: str, cells, shape, method: str | None = None) -> list[Cell]:
+    """``cells`` checked as a list of ``(row, col)`` cells on a grid of ``shape``."""
+    one = _as_cell(cells)
+    if one is not None:  # a single cell where a list of them is wanted
+        call = f"{method}([{one}])" if method else f"{name}=[{one}]"
+        raise InvalidInputError(
+            f"{name} must be a list of cells, got the single cell {shown(cells)}; "
+            f"pass a list of cells, e.g. {call}"
+        )
+    cells = items(name, cells, "pass a list of (row, col) cells, e.g. [(1, 2), (1, 3)]")
+    out = []
+    for cell in cells:
+        checked = _as_cell(cell)
+        if checked is None or not (0 <= checked[0] < shape[0] and 0 <= checked[1] < shape[1]):
+            raise NodeNotFoundError(_not_a_cell(f"{name}: cell", cell, shape))
+        out.append(checked)
+    return out
 
 
 # ---------------------------------------------------------------------- speed-ups

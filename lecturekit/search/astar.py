@@ -15,12 +15,22 @@ from __future__ import annotations
 
 import math
 import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass
 
+from lecturekit._validate import accepts, boolean, shown
 from lecturekit.errors import HeuristicError
 from lecturekit.search.bestfirst import best_first
 from lecturekit.search.dijkstra import dijkstra
-from lecturekit.search.result import SearchResult, finish, numbered, numbered_h, prepare
+from lecturekit.search.result import (
+    SearchResult,
+    check_space,
+    check_trace,
+    finish,
+    numbered,
+    numbered_h,
+    prepare,
+)
 from lecturekit.search.trace import Trace
 
 __all__ = ["astar", "check_heuristic", "HeuristicReport", "HeuristicWarning"]
@@ -31,59 +41,46 @@ class HeuristicWarning(UserWarning):
 
 
 def _heuristic_for(space, goal, heuristic):
-    """``h`` on the space's internal indices, from whatever the caller gave."""
-    from lecturekit.graphs import Graph
+    """``h`` on the space's internal indices, from whatever the caller gave.
 
-    if isinstance(space, Graph):
+    Every table is checked here, once (each node's value a finite number >= 0);
+    a function's values are checked as it returns them.
+    """
+    from lecturekit.graphs import Graph, checked_heuristic
+    from lecturekit.grids import HEURISTICS
+
+    if not isinstance(space, Graph):
         if heuristic is None:
-            if not space.heuristic:
-                raise HeuristicError(
-                    "this graph has no heuristic table; pass heuristic={node: h, ...} "
-                    "or a function h(node), or use dijkstra"
-                )
-            return space.heuristic_function(goal)
-        if isinstance(heuristic, str):
-            if heuristic == "zero":
-                return lambda n: 0.0
+            heuristic = "default"
+        return space.heuristic_function(goal, heuristic)
+    if heuristic is None or isinstance(heuristic, str) and heuristic == "default":
+        if not space.heuristic:
+            raise HeuristicError(
+                "this graph has no heuristic table; pass heuristic={node: h, ...} "
+                "or a function h(node), or use dijkstra"
+            )
+        return space.heuristic_function(goal)
+    if isinstance(heuristic, str):
+        if heuristic == "zero":
+            return lambda n: 0.0
+        if heuristic in HEURISTICS:
             raise HeuristicError(
                 f"heuristic {heuristic!r} is a grid heuristic; on a Graph pass a table "
                 "{node: h} or a function h(node) (or 'zero')"
             )
-        if isinstance(heuristic, dict):
-            return space.heuristic_function(goal, heuristic)
-        if callable(heuristic):
-            return _checked_callable(heuristic, space.node)
         raise HeuristicError(
-            f"heuristic {heuristic!r} is not a table or function; pass {{node: h}} or h(node)"
+            f"unknown heuristic {shown(heuristic)}; on a Graph pass a table {{node: h}}, "
+            "a function h(node), or 'zero'"
         )
-    if heuristic is None:
-        heuristic = "default"
-    if isinstance(heuristic, (dict, str)) or heuristic == "default":
+    if isinstance(heuristic, Mapping):
         return space.heuristic_function(goal, heuristic)
     if callable(heuristic):
-        return _checked_callable(heuristic, space.node)
+        accepts("the heuristic", heuristic, 1, "write it as def h(node): return ...",
+                error=HeuristicError)
+        return checked_heuristic(heuristic, space.node)
     raise HeuristicError(
-        f"heuristic {heuristic!r} is not a name, table or function; "
-        "use 'manhattan', 'euclidean', 'octile', 'chebyshev', 'zero' or h((row, col))"
+        f"heuristic {shown(heuristic)} is not a table or function; pass {{node: h}} or h(node)"
     )
-
-
-def _checked_callable(fn, decode):
-    def h(i):
-        value = fn(decode(i))
-        try:
-            value = float(value)
-        except (TypeError, ValueError):
-            raise HeuristicError(
-                f"h({decode(i)!r}) returned {value!r}; the heuristic must return a number >= 0"
-            ) from None
-        if not value >= 0 or math.isinf(value):
-            raise HeuristicError(
-                f"h({decode(i)!r}) = {value!r}; a heuristic value must be finite and >= 0"
-            )
-        return value
-
-    return h
 
 
 def astar(space, start, goal, heuristic=None, *, trace: bool = False,
@@ -113,6 +110,8 @@ def astar(space, start, goal, heuristic=None, *, trace: bool = False,
     >>> r.path, r.cost, r.expanded
     (['S', 'A', 'C', 'G'], 6.0, ['S', 'A', 'C', 'G'])
     """
+    trace = check_trace(trace)
+    check = boolean("check", check, "pass check=True to test the heuristic first, or False")
     start, goal, s, t = prepare(space, start, goal, "A*")
     h = _heuristic_for(space, goal, heuristic)
     if check:
@@ -202,7 +201,9 @@ def check_heuristic(space, goal, heuristic=None) -> HeuristicReport:
     """
     from lecturekit.graphs import Graph
 
-    _, goal, _, t = prepare(space, goal, goal, "check_heuristic")
+    check_space(space, "check_heuristic")
+    goal = space.require_node(goal, "goal")
+    space.check_costs("check_heuristic")
     h = _heuristic_for(space, goal, heuristic)
     if isinstance(space, Graph):
         back = space

@@ -17,9 +17,10 @@ import html
 import math
 from dataclasses import dataclass, field
 
-from lecturekit.errors import InvalidInputError
+from lecturekit._validate import integer, items, shown
+from lecturekit.errors import InvalidInputError, NodeNotFoundError
 from lecturekit.search.bestfirst import best_first
-from lecturekit.search.result import SearchResult, finish, numbered, prepare
+from lecturekit.search.result import SearchResult, check_trace, finish, numbered, prepare
 from lecturekit.search.trace import Trace
 
 __all__ = ["dijkstra", "dijkstra_table", "DijkstraTable", "TableRow"]
@@ -44,6 +45,7 @@ def dijkstra(space, start, goal=None, *, trace: bool = False) -> SearchResult:
     >>> r.path, r.cost, r.expanded
     (['A', 'C', 'D', 'F'], 5.0, ['A', 'C', 'B', 'D', 'E', 'F'])
     """
+    trace = check_trace(trace)
     start, goal, s, t = prepare(space, start, goal, "dijkstra", need_goal=False)
     table, s, t = numbered(space, s, t)
     rec = Trace("dijkstra", table.node, space.node_label, start, goal) if trace else None
@@ -72,8 +74,18 @@ class DijkstraTable:
     """
 
     def __init__(self, result: SearchResult, columns: list) -> None:
+        if (not isinstance(result, SearchResult) or result.algorithm != "dijkstra"
+                or result.trace is None):
+            raise InvalidInputError(
+                f"DijkstraTable needs the result of dijkstra(..., trace=True), got {shown(result)}; "
+                "use dijkstra_table(graph, start, goal) to make the table"
+            )
+        columns = items("columns", columns, "pass the nodes to show, e.g. graph.nodes")
+        space = result._space
+        columns = [space.require_node(n, "column") for n in columns]
         self.result = result
         self.columns = columns
+        self._column_set = set(columns)
         self.rows: list[TableRow] = []
         trace = result.trace
         prev: dict = {}
@@ -127,6 +139,21 @@ class DijkstraTable:
         return f"{x:g}"
 
     def cell_text(self, row: TableRow, node) -> str:
+        """How ``node``'s value is written in ``row``: ``(x)`` finished, ``[x]`` boxed."""
+        if not isinstance(row, TableRow):
+            raise InvalidInputError(f"row must be one of table.rows, got {shown(row)}")
+        try:
+            known = node in self._column_set
+        except TypeError:  # unhashable: never a column
+            known = False
+        if not known:
+            raise NodeNotFoundError(
+                f"node {shown(node)} is not a column of this table; the columns are "
+                f"{', '.join(map(shown, self.columns))}"
+            )
+        return self._cell(row, node)
+
+    def _cell(self, row: TableRow, node) -> str:
         v = self._fmt(row.values[node])
         if node in row.final:
             return f"({v})"
@@ -136,11 +163,11 @@ class DijkstraTable:
 
     def __str__(self) -> str:
         label = self.result._space.node_label
-        width = max(5, *(len(self.cell_text(r, n)) + 1 for r in self.rows for n in self.columns))
+        width = max(5, *(len(self._cell(r, n)) + 1 for r in self.rows for n in self.columns))
         head = " " * 8 + "".join(label(n).rjust(width) for n in self.columns)
         lines = [head]
         for r in self.rows:
-            cells = "".join(self.cell_text(r, n).rjust(width) for n in self.columns)
+            cells = "".join(self._cell(r, n).rjust(width) for n in self.columns)
             tie = f"   tie with {', '.join(map(label, r.tie_with))}" if r.tie_with else ""
             lines.append(f"row {label(r.expanded):<4}" + cells + tie)
         lines.append("(x) finished   [x] boxed: the smallest unfinished value, expanded next")
@@ -159,8 +186,22 @@ class DijkstraTable:
     def _repr_html_(self, upto: int | None = None, highlight: set | None = None) -> str:
         """The table as HTML; ``upto`` rows only, ``highlight`` = cells ``(row_index, node)``."""
         label = self.result._space.node_label
+        if upto is not None:
+            upto = integer("upto", upto, f"pass how many rows to show, 0 to {len(self.rows)}",
+                           minimum=0)
         rows = self.rows if upto is None else self.rows[:upto]
-        highlight = highlight or set()
+        if highlight is None:
+            highlight = set()
+        else:
+            highlight = items("highlight", highlight,
+                              "pass a set of (row index, node) cells, e.g. {(0, 'A')}")
+            try:
+                highlight = set(highlight)
+            except TypeError:
+                raise InvalidInputError(
+                    f"highlight must hold (row index, node) pairs, got {shown(highlight)}; "
+                    "pass e.g. {(0, 'A')}"
+                ) from None
         esc = html.escape
         out = ['<table class="lk-dijkstra-table" style="border-collapse:collapse;'
                'font-family:monospace;text-align:center">',

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from typing import Any
 
+from lecturekit._validate import boolean
 from lecturekit.errors import InvalidInputError
 from lecturekit.search.trace import Trace
 
@@ -108,17 +109,37 @@ def walk_back(parent: dict, goal) -> list:
     return path
 
 
-def prepare(space, start, goal, algorithm: str, *, need_goal: bool = True,
-            check_costs: bool = True):
-    """Check a search's arguments before any work; return internal start and goal."""
+def check_space(space, algorithm: str) -> None:
+    """Refuse anything but a lecturekit Graph or GridMap as the space to search."""
     from lecturekit.graphs import Graph
     from lecturekit.grids import GridMap
 
     if not isinstance(space, (Graph, GridMap)):
-        raise InvalidInputError(
-            f"{algorithm} searches a lecturekit Graph or GridMap, got {type(space).__name__}; "
-            "build one with Graph.from_edges(...) or GridMap.from_text(...)"
-        )
+        kind = type(space)
+        package = kind.__module__.split(".")[0]
+        name = kind.__qualname__ if package == "builtins" else f"{package}.{kind.__qualname__}"
+        fix = "build one with Graph.from_edges(...) or GridMap.from_text(...)"
+        if package == "networkx":
+            fix = "convert a networkx graph with Graph.from_networkx(G)"
+        elif package == "numpy":
+            fix = "make an occupancy array a grid with GridMap(array)"
+        raise InvalidInputError(f"{algorithm} searches a lecturekit Graph or GridMap, got {name}; {fix}")
+
+
+def check_trace(trace) -> bool:
+    """``trace=`` as a bool (only True or False)."""
+    return boolean("trace", trace, "pass trace=True to record every step, or False (the default)")
+
+
+def prepare(space, start, goal, algorithm: str, *, need_goal: bool = True,
+            check_costs: bool = True, check_sums: bool = False):
+    """Check a search's arguments before any work; return internal start and goal.
+
+    ``check_costs``: refuse negative, infinite and overflowing edge costs
+    (Dijkstra, A*); ``check_sums`` (BFS, DFS): refuse only costs so large that
+    the path's cost could overflow.
+    """
+    check_space(space, algorithm)
     start = space.require_node(start, "start")
     if goal is None:
         if need_goal:
@@ -127,6 +148,8 @@ def prepare(space, start, goal, algorithm: str, *, need_goal: bool = True,
         goal = space.require_node(goal, "goal")
     if check_costs:
         space.check_costs(algorithm)
+    elif check_sums:
+        space.check_costs(algorithm, sums_only=True)
     s = space.index(start)
     t = None if goal is None else space.index(goal)
     return start, goal, s, t

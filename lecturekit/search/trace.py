@@ -42,6 +42,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, NamedTuple
 
+from lecturekit._validate import function, integer, shown
+from lecturekit.errors import InvalidInputError
+
 __all__ = ["Event", "Trace", "SearchState", "OpenEntry"]
 
 INF = math.inf
@@ -120,6 +123,13 @@ class Trace:
     #: first-in first-out and DFS last-in first-out.
     def __init__(self, algorithm: str, decode: Callable[[Any], Any] = lambda n: n,
                  label: Callable[[Any], str] = str, start=None, goal=None) -> None:
+        if not isinstance(algorithm, str):
+            raise InvalidInputError(
+                f"algorithm must be the search's name, got {shown(algorithm)}; "
+                "pass e.g. 'bfs', 'dfs', 'dijkstra' or 'astar'"
+            )
+        function("decode", decode, "pass a function from the search's numbers to nodes")
+        function("label", label, "pass a function that writes a node, e.g. str")
         self.algorithm = algorithm
         self._decode = decode
         self.label = label
@@ -233,21 +243,37 @@ class Trace:
         return len(self.bounds) - 2
 
     def step_events(self, step: int) -> list[Event]:
+        """The events of step ``step`` (0 to :attr:`n_steps`)."""
+        step = self._check_step(step)
         b = self.bounds
-        self._check_step(step)
         return self.events[b[step]:b[step + 1]]
 
-    def _check_step(self, step: int) -> None:
-        if not isinstance(step, int) or not 0 <= step <= self.n_steps:
-            from lecturekit.errors import InvalidInputError
-
+    def _check_step(self, step: int) -> int:
+        """``step`` as an int if it is a step of this trace (numpy integers too), else raise."""
+        n = self.n_steps
+        step = integer("step", step, f"pass a whole number from 0 to {n}")
+        if not 0 <= step <= n:
             raise InvalidInputError(
-                f"step {step!r} is out of range; this trace has steps 0 to {self.n_steps}"
+                f"step {step!r} is out of range; this trace has steps 0 to {n}"
             )
+        return step
 
     def find_next(self, step: int, kinds) -> int | None:
-        """The first step after ``step`` holding an event of one of ``kinds``."""
-        kinds = {kinds} if isinstance(kinds, str) else set(kinds)
+        """The first step after ``step`` holding an event of one of ``kinds``
+        (an event kind such as ``"update"``, or a list of them); None if none does."""
+        step = self._check_step(step)
+        fix = "pass an event kind such as 'update', or a list of kinds such as ['push', 'update']"
+        if isinstance(kinds, str):
+            kinds = {kinds}
+        else:
+            try:
+                kinds = set(kinds)
+            except TypeError:
+                raise InvalidInputError(f"kinds must be an event kind or a list of them, "
+                                        f"got {shown(kinds)}; {fix}") from None
+            if not kinds or not all(isinstance(k, str) for k in kinds):
+                raise InvalidInputError(f"kinds must be an event kind or a list of them, "
+                                        f"got {shown(kinds)}; {fix}")
         b = self.bounds
         events = self.events
         for s in range(step + 1, self.n_steps + 1):
@@ -258,7 +284,7 @@ class Trace:
     # ---------------------------------------------------------------- replay
     def state_at(self, step: int) -> SearchState:
         """Replay the events of steps ``0..step`` into the state the search held."""
-        self._check_step(step)
+        step = self._check_step(step)
         events = self.events
         stop = self.bounds[step + 1]
         open_: dict[Any, tuple] = {}
@@ -318,7 +344,20 @@ class Trace:
         return f"{x:g}" if float(x).is_integer() else f"{x:.3g}"
 
     def describe(self, ev: Event, closed=frozenset()) -> str:
-        """One event in words, as the lecture would say it."""
+        """One event in words, as the lecture would say it.
+
+        ``closed``: the nodes closed at that moment (it tells "closed, skip" from
+        "not updated").
+        """
+        if not isinstance(ev, Event):
+            raise InvalidInputError(
+                f"describe needs an Event (one of trace.events), got {shown(ev)}; "
+                "pass e.g. trace.events[0]"
+            )
+        if isinstance(closed, (str, bytes)) or not hasattr(closed, "__contains__"):
+            raise InvalidInputError(
+                f"closed must be a set of nodes, got {shown(closed)}; pass e.g. set(state.closed)"
+            )
         L, num = self.label, self._num
         informed = self.algorithm not in ("bfs", "dfs", "wavefront")
         f_part = ""
@@ -364,6 +403,7 @@ class Trace:
 
     def sentence(self, step: int) -> str:
         """The events of one step as one sentence, e.g. ``"expand C (g=1); D: g ∞ → 4 via C"``."""
+        step = self._check_step(step)
         if step == 0:
             if self.start is None:
                 return "start"

@@ -9,6 +9,11 @@ with the fewest edges, DFS just *a* path.
 Neighbour order: the graph's (insertion order; for a grid N, E, S, W, then
 NE, SE, SW, NW).  DFS pushes neighbours in reverse so that it *explores* them
 in that same order.  The goal is tested when a node is expanded.
+
+An edge of cost ``math.inf`` is a **blocked** edge (how a replanner, or
+``set_cost(u, v, math.inf)``, closes one): BFS and DFS treat it as absent and
+never cross it.  Other costs are not looked at while searching; the result's
+``cost`` adds them up along the path found.
 """
 
 from __future__ import annotations
@@ -19,7 +24,14 @@ from collections import deque
 import numpy as np
 
 from lecturekit.errors import InvalidInputError
-from lecturekit.search.result import SearchResult, finish, numbered, prepare, tree_sums
+from lecturekit.search.result import (
+    SearchResult,
+    check_trace,
+    finish,
+    numbered,
+    prepare,
+    tree_sums,
+)
 from lecturekit.search.trace import Trace
 
 __all__ = ["bfs", "dfs", "wavefront"]
@@ -84,7 +96,9 @@ def uninformed(table, start, goal, lifo: bool, trace=None):
 
 
 def _run(name: str, space, start, goal, lifo: bool, trace: bool):
-    start, goal, s, t = prepare(space, start, goal, name, need_goal=False, check_costs=False)
+    trace = check_trace(trace)
+    start, goal, s, t = prepare(space, start, goal, name, need_goal=False, check_costs=False,
+                                check_sums=True)
     table, s, t = numbered(space, s, t)
     rec = Trace(name, table.node, space.node_label, start, goal) if trace else None
     found, parent, expanded = uninformed(table, s, t, lifo, rec)
@@ -97,6 +111,7 @@ def bfs(space, start, goal=None, *, trace: bool = False):
     Parameters
     ----------
     space : Graph or GridMap
+        An edge of cost ``math.inf`` is blocked: BFS never crosses it.
     start, goal : node
         ``goal=None`` visits everything reachable.
     trace : bool
@@ -116,7 +131,8 @@ def bfs(space, start, goal=None, *, trace: bool = False):
 def dfs(space, start, goal=None, *, trace: bool = False):
     """Depth-first search: follow the first neighbour as deep as it goes, then back up.
 
-    Finds *a* path, not the shortest.
+    Finds *a* path, not the shortest.  An edge of cost ``math.inf`` is
+    blocked: DFS never crosses it.
 
     >>> from lecturekit import Graph
     >>> g = Graph.from_edges([("A", "B"), ("A", "C"), ("B", "D"), ("C", "D"), ("D", "E")])
@@ -155,6 +171,7 @@ def wavefront(grid, start, goal, *, trace: bool = False):
     """
     from lecturekit.grids import GridMap
 
+    trace = check_trace(trace)
     if not isinstance(grid, GridMap):
         raise InvalidInputError(
             f"wavefront numbers the cells of a GridMap, got {type(grid).__name__}; "

@@ -7,7 +7,9 @@ from collections.abc import Callable
 from heapq import heappop, heappush
 from itertools import count
 
+from lecturekit._validate import accepts, shown
 from lecturekit.errors import HeuristicError
+from lecturekit.graphs import heuristic_value
 from lecturekit.grids import GridMap
 from lecturekit.search.replan.frame import Replanner
 from lecturekit.search.replan.paths import descend, path_maps
@@ -117,8 +119,11 @@ class DStarLite(Replanner):
 
     @staticmethod
     def _check_heuristic(space, heuristic):
-        if heuristic is None or callable(heuristic):
+        if heuristic is None:
             return heuristic
+        if callable(heuristic):
+            return accepts("the heuristic", heuristic, 2, "write it as def h(a, b): return ...",
+                           error=HeuristicError)
         if isinstance(heuristic, str):
             if isinstance(space, GridMap):
                 space.heuristic_function((0, 0), heuristic)  # unknown names raise here
@@ -148,15 +153,12 @@ class DStarLite(Replanner):
             def h(i):
                 value = fn(a, node(i))
                 try:
-                    value = float(value)
-                except (TypeError, ValueError):
-                    value = None
-                if value is None or not value >= 0 or value == INF:
+                    return heuristic_value(node(i), value, returned=True)
+                except HeuristicError:
                     raise HeuristicError(
-                        f"h({a!r}, {node(i)!r}) returned {fn(a, node(i))!r}; "
-                        "the heuristic must return a finite number >= 0"
-                    )
-                return value
+                        f"h({a!r}, {node(i)!r}) returned {shown(value)}; the heuristic must "
+                        "return a finite number >= 0"
+                    ) from None
 
             return h
         if self._grid:

@@ -12,25 +12,36 @@ from collections.abc import Iterable
 
 import numpy as np
 
+from lecturekit._validate import is_real, shown
 from lecturekit.errors import BlockedCellError, EdgeCostError, InvalidInputError, NodeNotFoundError
-from lecturekit.graphs import Graph
+from lecturekit.graphs import LARGEST, Graph
 from lecturekit.grids import GridMap
 from lecturekit.search.replan.states import obstacles_of
 from lecturekit.search.replan.trace import ReplanTrace
-from lecturekit.search.result import SearchResult, prepare
+from lecturekit.search.result import SearchResult, check_trace, prepare
 
 __all__ = ["Replanner", "checked_cost"]
 
 INF = math.inf
 
 
-def checked_cost(u, v, cost) -> float:
-    if isinstance(cost, bool) or not isinstance(cost, (int, float, np.number)):
+def checked_cost(u, v, cost, nodes: int = 1) -> float:
+    """A replanner's edge cost: a number > 0, ``inf`` to block the edge, and small
+    enough that a path of ``nodes`` edges cannot overflow."""
+    if not is_real(cost):
         raise EdgeCostError(
-            f"edge {u!r}-{v!r}: cost {cost!r} is not a number; give a number > 0 "
+            f"edge {u!r}-{v!r}: cost {shown(cost)} is not a number; give a number > 0 "
             "(math.inf blocks the edge)"
         )
-    c = float(cost)
+    try:
+        c = float(cost)
+    except OverflowError:  # an int beyond float range
+        c = math.nan if cost < 0 else LARGEST * 2
+    if c != INF and c > LARGEST / max(nodes, 1):
+        raise EdgeCostError(
+            f"edge {u!r}-{v!r} has cost {shown(cost)}: a path's cost could overflow to inf; "
+            "scale the costs down"
+        )
     if math.isnan(c) or c <= 0:
         raise EdgeCostError(
             f"edge {u!r}-{v!r} has cost {cost!r}; D* and D* Lite need costs > 0 "
@@ -48,9 +59,10 @@ class Replanner:
 
     def __init__(self, space, start, goal, *, trace: bool = False) -> None:
         start, goal, s, t = prepare(space, start, goal, self.title, check_costs=False)
+        trace = check_trace(trace)
         if isinstance(space, Graph):
             for u, v, c in space.edges():
-                checked_cost(u, v, c)
+                checked_cost(u, v, c, len(space))
         self._map = space.copy()
         self._grid = isinstance(space, GridMap)
         self._goal = t
@@ -164,7 +176,7 @@ class Replanner:
                 f"change_cost: there is no edge {u!r} -> {v!r} in this graph; "
                 "D* changes the cost of edges that exist"
             )
-        c = checked_cost(u, v, cost)
+        c = checked_cost(u, v, cost, len(graph))
         c_old = graph.cost(u, v)
         if c == c_old:
             return
@@ -194,7 +206,7 @@ class Replanner:
             )
         grid = self._map
         if isinstance(cells, tuple) and len(cells) == 2 and all(
-                isinstance(v, (int, np.integer)) for v in cells):
+                isinstance(v, (int, np.integer)) and not isinstance(v, bool) for v in cells):
             raise InvalidInputError(
                 f"{name}({cells!r}): pass a list of cells, e.g. {name}([{cells!r}])"
             )
