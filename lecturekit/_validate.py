@@ -142,3 +142,49 @@ def function(name: str, value: Any, fix: str) -> Any:
     if not callable(value):
         raise InvalidInputError(f"{name} must be a function, got {shown(value)}; {fix}")
     return value
+
+
+# ---------------------------------------------------------------------- added for the spaces and searches
+def mapping(name: str, value: Any, fix: str, *, error: type = InvalidInputError) -> Any:
+    """``value`` if it is a mapping (a dict), else an ``error`` that names it."""
+    from collections.abc import Mapping
+
+    if not isinstance(value, Mapping):
+        raise error(f"{name} must be a dict, got {shown(value)}; {fix}")
+    return value
+
+
+def items(name: str, value: Any, fix: str, *, error: type = InvalidInputError) -> list:
+    """``value`` -- a list, tuple, set, generator or array, never a string, a dict or a
+    single number -- as a list, else an ``error`` that names it."""
+    from collections.abc import Iterable, Mapping
+
+    if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, Iterable) or (
+            isinstance(value, np.ndarray) and value.ndim == 0):
+        raise error(f"{name} must be a list, got {shown(value)}; {fix}")
+    try:
+        return list(value)
+    except TypeError:  # an object that claims to be iterable but is not
+        raise error(f"{name} must be a list, got {shown(value)}; {fix}") from None
+
+
+def accepts(name: str, value: Any, n_args: int, fix: str, *,
+            error: type = InvalidInputError) -> Any:
+    """``value`` if it is a function that can be called with ``n_args`` positional
+    arguments (checked on its signature, once), else an ``error``."""
+    import inspect
+
+    if not callable(value):
+        raise error(f"{name} must be a function, got {shown(value)}; {fix}")
+    try:
+        signature = inspect.signature(value)
+    except (TypeError, ValueError):  # a builtin without a signature: cannot tell, so trust it
+        return value
+    try:
+        signature.bind(*([None] * n_args))
+    except TypeError:
+        args = "one argument" if n_args == 1 else f"{n_args} arguments"
+        raise error(
+            f"{name} must be a function of {args}, but {shown(value)} takes {signature}; {fix}"
+        ) from None
+    return value
