@@ -10,25 +10,20 @@ from lecturekit import GridMap, examples
 from lecturekit.search import Trace, astar, bfs, dfs, dijkstra
 from lecturekit.search.astar import _heuristic_for
 from lecturekit.search.bestfirst import best_first
-from lecturekit.search.result import numbered, numbered_h, tree_sums
+from lecturekit.search.result import ask, tree_sums
 from lecturekit.search.uninformed import uninformed
 
 
 class SnapshotTrace(Trace):
     """A recorder that also copies the algorithm's live state at every step boundary."""
 
-    def attach(self, **live):
+    def watch(self, **live):
         self.live = live
         self.snaps = []
 
-    def emitter(self):
-        append = super().emitter()
-
-        def emit(ev):  # the algorithm emits after changing its state: copy it then
-            append(ev)
-            self.snaps.append(self.snapshot())
-
-        return emit
+    def _record(self, record):  # the algorithm records after changing its state: copy it then
+        super()._record(record)
+        self.snaps.append(self.snapshot())
 
     def snapshot(self):
         live = self.live
@@ -71,10 +66,11 @@ def assert_replay_matches(trace, space):
 
 
 def run_best_first(space, s, t, heuristic, algorithm):
-    h = _heuristic_for(space, t, heuristic) if heuristic is not None else None
-    table, s, t = numbered(space, space.index(s), space.index(t))
-    rec = SnapshotTrace(algorithm, table.node)
-    found, g, parent, expanded = best_first(table, s, t, numbered_h(table, h), rec)
+    query = ask(algorithm, space, s, t, False)
+    if heuristic is not None:
+        query = query.with_heuristic(_heuristic_for(space, t, heuristic))
+    rec = SnapshotTrace(algorithm, query.decode)
+    found, g, parent, expanded = best_first(query, rec)
     return rec, found, g, expanded
 
 
@@ -97,10 +93,10 @@ def test_replay_of_random_graph_searches(case):
         rec, *_ = run_best_first(g, s, t, heur, algorithm)
         assert_replay_matches(rec, g)
     for lifo, name in ((False, "bfs"), (True, "dfs")):
-        table, s_num, t_num = numbered(g, s, t)
-        rec = SnapshotTrace(name, table.node)
-        rec.step_cost = table.cost
-        uninformed(table, s_num, t_num, lifo, rec)
+        query = ask(name, g, s, t, False, costs="sums")
+        rec = SnapshotTrace(name, query.decode)
+        rec.step_cost = query.table.cost
+        uninformed(query, lifo, rec)
         assert_replay_matches(rec, g)
 
 

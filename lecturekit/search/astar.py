@@ -22,16 +22,7 @@ from lecturekit._validate import accepts, boolean, shown
 from lecturekit.errors import HeuristicError
 from lecturekit.search.bestfirst import best_first
 from lecturekit.search.dijkstra import dijkstra
-from lecturekit.search.result import (
-    SearchResult,
-    check_space,
-    check_trace,
-    finish,
-    numbered,
-    numbered_h,
-    prepare,
-)
-from lecturekit.search.trace import Trace
+from lecturekit.search.result import SearchResult, ask, check_space
 
 __all__ = ["astar", "check_heuristic", "HeuristicReport", "HeuristicWarning"]
 
@@ -110,18 +101,17 @@ def astar(space, start, goal, heuristic=None, *, trace: bool = False,
     >>> r.path, r.cost, r.expanded
     (['S', 'A', 'C', 'G'], 6.0, ['S', 'A', 'C', 'G'])
     """
-    trace = check_trace(trace)
     check = boolean("check", check, "pass check=True to test the heuristic first, or False")
-    start, goal, s, t = prepare(space, start, goal, "A*")
+    query = ask("astar", space, start, goal, trace)
+    goal = query.goal_node
     h = _heuristic_for(space, goal, heuristic)
     if check:
         report = check_heuristic(space, goal, heuristic)
         if not report.admissible or not report.consistent:
             warnings.warn(HeuristicWarning(report.summary()), stacklevel=2)
-    table, s, t = numbered(space, s, t)
-    rec = Trace("astar", table.node, space.node_label, start, goal) if trace else None
-    found, g, parent, expanded = best_first(table, s, t, numbered_h(table, h), rec)
-    return finish("astar", space, table, start, goal, s, t, found, g, parent, expanded, rec)
+    query = query.with_heuristic(h)
+    found, g, parent, expanded = best_first(query, query.trace)
+    return query.result(found, parent, expanded, g)
 
 
 @dataclass

@@ -31,62 +31,60 @@ INF = math.inf
 BETTER = 1 - 1e-9  # g_new is an improvement when g_new < g_old * BETTER (see above)
 
 
-def best_first(table, start, goal, h=None, trace=None):
-    """Search from ``start`` until ``goal`` is expanded (or OPEN is empty).
+def best_first(query, rec=None):
+    """Search from ``query.start`` until ``query.goal`` is expanded (or OPEN is empty).
 
-    ``table`` is the space's :class:`~lecturekit.graphs.MoveTable`,
-    ``start``/``goal`` its numbers and ``h`` a function of one (``None``: h = 0,
-    Dijkstra); ``goal=None`` expands everything reachable.  Returns
-    ``(found, g, parent, expanded)``.
+    ``query`` is the search's :class:`~lecturekit.search.result.Query` (its
+    start and goal are numbers of the space's move table, ``query.h`` the
+    heuristic; h = 0 is Dijkstra); ``goal=None`` expands everything
+    reachable.  ``rec`` is a :class:`~lecturekit.search.trace.Recorder`, told
+    each step.  Returns ``(found, g, parent, expanded)``.
     """
-    kind, moves = table.kind, table.moves
-    push, pop = heappush, heappop  # (local names are found faster in the loop)
+    start, goal, h = query.start, query.goal, query.h
     g = {start: 0.0}
     parent = {start: None}
-    closed: set = set()
-    expanded: list = []
-    tie = count()
-    h_start = h(start) if h else 0.0
-    open_heap = [(h_start, -0.0, next(tie), start)]
-    emit = None
-    if trace is not None:
-        emit = trace.emitter()
-        trace.attach(g=g, parent=parent, closed=closed, expanded=expanded, open_heap=open_heap)
-        emit(("push", start, 0.0, h_start, None, None))
+    closed = set()
+    expanded = []
+    tie = count()  # insertion order, the last tie-break
+    open_heap = [(h(start), -0.0, next(tie), start)]  # (f, -g, insertion, node)
+    if rec:
+        rec.watch(g=g, parent=parent, closed=closed, expanded=expanded, open_heap=open_heap)
+        rec.push(start, 0.0, h(start))
     found = False
 
     while open_heap:
-        _, neg_g, _, u = pop(open_heap)
-        g_u = g[u]
-        if -neg_g > g_u:  # superseded by a cheaper entry pushed later
-            if emit:
-                emit(("stale", u, -neg_g, None, None, g_u))
+        _, neg_g, _, u = heappop(open_heap)
+        if -neg_g > g[u]:  # an old entry: u was pushed again since, with a smaller g
+            if rec:
+                rec.skip(u, -neg_g, g[u])
             continue
         closed.add(u)
         expanded.append(u)
-        out = moves[kind[u]]  # u's moves: to u + d, at this cost (see MoveTable)
-        if emit:  # (with the moves it looks at: those that improve nothing are keeps)
-            emit(("expand", u, g_u, h(u) if h else 0.0, parent[u], None,
-                  () if u == goal else out))
-        if u == goal:
+        if u == goal:  # the goal is tested when it is expanded: only then is its g final
+            if rec:
+                rec.expand(u)
             found = True
             break
-        for d, cost in out:
-            v = u + d
-            g_new = g_u + cost
+        moves = query.moves(u)
+        if rec:
+            rec.expand(u, moves)
+        for d, cost in moves:
+            v = u + d  # (a move is an offset from u's number: see MoveTable)
+            g_new = g[u] + cost
             g_old = g.get(v, INF)
             if g_new < g_old * BETTER:  # a better way to v: record it, (re)insert v in OPEN
                 g[v] = g_new
                 parent[v] = u
-                h_v = h(v) if h else 0.0
-                push(open_heap, (g_new + h_v, -g_new, next(tie), v))
+                heappush(open_heap, (g_new + h(v), -g_new, next(tie), v))
                 if v in closed:  # only with an inconsistent heuristic: reopen v
                     closed.discard(v)
-                    if emit:
-                        emit(("reopen", v, g_new, h_v, u, g_old))
-                elif emit:
-                    emit(("push" if g_old == INF else "update", v, g_new, h_v, u, g_old))
+                    if rec:
+                        rec.reopen(v, g_new, h(v), u, g_old)
+                elif rec and g_old == INF:
+                    rec.push(v, g_new, h(v), u)
+                elif rec:
+                    rec.update(v, g_new, h(v), u, g_old)
 
-    if emit:
-        emit(("done", goal if found else None, g[goal] if found else None, None, None, None))
+    if rec:
+        rec.done(goal if found else None, g[goal] if found else None)
     return found, g, parent, expanded

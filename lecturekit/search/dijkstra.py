@@ -20,8 +20,7 @@ from dataclasses import dataclass, field
 from lecturekit._validate import integer, items, shown
 from lecturekit.errors import InvalidInputError, NodeNotFoundError
 from lecturekit.search.bestfirst import best_first
-from lecturekit.search.result import SearchResult, check_trace, finish, numbered, prepare
-from lecturekit.search.trace import Trace
+from lecturekit.search.result import SearchResult, ask
 
 __all__ = ["dijkstra", "dijkstra_table", "DijkstraTable", "TableRow"]
 
@@ -45,12 +44,9 @@ def dijkstra(space, start, goal=None, *, trace: bool = False) -> SearchResult:
     >>> r.path, r.cost, r.expanded
     (['A', 'C', 'D', 'F'], 5.0, ['A', 'C', 'B', 'D', 'E', 'F'])
     """
-    trace = check_trace(trace)
-    start, goal, s, t = prepare(space, start, goal, "dijkstra", need_goal=False)
-    table, s, t = numbered(space, s, t)
-    rec = Trace("dijkstra", table.node, space.node_label, start, goal) if trace else None
-    found, g, parent, expanded = best_first(table, s, t, None, rec)  # h = 0
-    return finish("dijkstra", space, table, start, goal, s, t, found, g, parent, expanded, rec)
+    query = ask("dijkstra", space, start, goal, trace)  # h = 0: f = g
+    found, g, parent, expanded = best_first(query, query.trace)
+    return query.result(found, parent, expanded, g)
 
 
 # ---------------------------------------------------------------------- the table method

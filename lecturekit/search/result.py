@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 from typing import Any
 
 from lecturekit._validate import boolean
 from lecturekit.errors import InvalidInputError
 from lecturekit.search.trace import Trace
 
-__all__ = ["SearchResult", "prepare"]
+__all__ = ["SearchResult", "TreeSearchResult", "WavefrontResult", "Query", "ask", "prepare"]
 
 
 class SearchResult:
@@ -28,68 +30,71 @@ class SearchResult:
         Back-pointers and costs-from-start of every node the search reached.
     trace : Trace or None
         The recorded steps (``trace=True``).
+    space : Graph or GridMap
+        The space searched.
+    algorithm, start, goal
+        What was asked.
+
+    The search keeps its bookkeeping in its own numbering (a grid's flat
+    indices, a graph's insertion positions); the result turns it into nodes
+    the first time each attribute is read.
     """
 
-    def __init__(self, algorithm: str, space, start, goal, *, found: bool, path_idx: list,
-                 cost: float, expanded_idx: list, parent_idx: dict, g_idx: dict,
-                 trace: Trace | None = None, extra: dict | None = None) -> None:
-        self.algorithm = algorithm
-        self.start = start
-        self.goal = goal
-        self.found = found
+    def __init__(self, query: Query, path: list, cost: float, expanded: list, parent: dict,
+                 g: dict) -> None:
+        self.algorithm = query.algorithm
+        self.space = query.space
+        self.start = query.start_node
+        self.goal = query.goal_node
+        self.found = bool(path)
         self.cost = cost
-        self.trace = trace
-        self._space = space
-        self._path_idx = path_idx
-        self._expanded_idx = expanded_idx
-        self._parent_idx = parent_idx
-        self._g_idx = g_idx
+        self.trace = query.trace
+        self._decode = query.decode
+        self._raw = {"path": path, "expanded": expanded, "parent": parent, "g": g}
         self._cache: dict[str, Any] = {}
-        for k, v in (extra or {}).items():
-            setattr(self, k, v)
 
-    # Grids search on flat indices; these turn them back into (row, col) on first use.
-    def _decoded(self, name: str, make):
+    @property
+    def _space(self):  # the name before 0.2 (read by code outside the package); kept for one release
+        return self.space
+
+    def _decoded(self, name: str):
         if name not in self._cache:
-            self._cache[name] = make()
+            node, raw = self._decode, self._raw[name]
+            if name in ("path", "expanded"):
+                value = [node(i) for i in raw]
+            elif name == "parent":
+                value = {node(k): (None if v is None else node(v)) for k, v in raw.items()}
+            else:
+                value = {node(k): v for k, v in self._g_numbers().items()}
+            self._cache[name] = value
         return self._cache[name]
+
+    def _g_numbers(self) -> dict:
+        return self._raw["g"]
 
     @property
     def path(self) -> list:
-        node = self._space.node
-        return self._decoded("path", lambda: [node(i) for i in self._path_idx])
+        return self._decoded("path")
 
     @property
     def expanded(self) -> list:
-        node = self._space.node
-        return self._decoded("expanded", lambda: [node(i) for i in self._expanded_idx])
+        return self._decoded("expanded")
 
     @property
     def expansions(self) -> int:
         """How many expansions the search made (``len(expanded)``)."""
-        return len(self._expanded_idx)
+        return len(self._raw["expanded"])
 
     @property
     def parent(self) -> dict:
-        node = self._space.node
-
-        def make():
-            return {node(k): (None if v is None else node(v)) for k, v in self._parent_idx.items()}
-
-        return self._decoded("parent", make)
+        return self._decoded("parent")
 
     @property
     def g(self) -> dict:
-        node = self._space.node
-
-        def make():
-            g_idx = self._g_idx() if callable(self._g_idx) else self._g_idx  # BFS/DFS: work it out
-            return {node(k): v for k, v in g_idx.items()}
-
-        return self._decoded("g", make)
+        return self._decoded("g")
 
     def __repr__(self) -> str:
-        label = self._space.node_label
+        label = self.space.node_label
         if self.found:
             route = "-".join(label(n) for n in self.path)
             body = f"path {route}, cost {self.cost:g}"
@@ -98,6 +103,97 @@ class SearchResult:
         return (f"SearchResult({self.algorithm} {label(self.start)} → "
                 f"{'' if self.goal is None else label(self.goal)}: {body}, "
                 f"{self.expansions} expansions)")
+
+
+class TreeSearchResult(SearchResult):
+    """A BFS or DFS result: the search keeps no g, so each node's g (the cost of
+    its tree path) is worked out from the back-pointers when first read."""
+
+    def _g_numbers(self) -> dict:
+        return tree_sums(self._raw["parent"], self._cost_of)
+
+    def __init__(self, query: Query, path: list, cost: float, expanded: list, parent: dict) -> None:
+        super().__init__(query, path, cost, expanded, parent, {})
+        self._cost_of = query.table.cost
+
+
+class WavefrontResult(SearchResult):
+    """A wavefront result; ``numbers`` is the numbered grid (obstacles 1, the goal 2)."""
+
+    def __init__(self, query: Query, path: list, cost: float, expanded: list, parent: dict,
+                 g: dict, numbers=None) -> None:
+        super().__init__(query, path, cost, expanded, parent, g)
+        self.numbers = numbers
+
+
+def _zero(u) -> float:
+    return 0.0
+
+
+@dataclass(frozen=True)
+class Query:
+    """One search's question, checked once: what the cores take and what builds the result.
+
+    ``start`` and ``goal`` are numbers of the space's move table (the cores'
+    numbering; ``goal=None``: search everything reachable), ``start_node`` and
+    ``goal_node`` the nodes as the caller named them, ``h`` the heuristic as a
+    function of the numbers (h = 0 unless given), ``decode`` a number's node,
+    ``trace`` the recorder (None: not recording).
+    """
+
+    algorithm: str
+    space: Any
+    table: Any
+    start_node: Any
+    goal_node: Any
+    start: Any
+    goal: Any
+    h: Callable[[Any], float] = _zero
+    trace: Any = None
+    decode: Callable[[Any], Any] = None  # None: the table's own (table.node)
+
+    def __post_init__(self) -> None:
+        if self.decode is None:
+            object.__setattr__(self, "decode", self.table.node)
+
+    def moves(self, u) -> tuple:
+        """The moves out of number ``u``: ``(d, cost)``, to ``u + d`` (see MoveTable)."""
+        return self.table.moves[self.table.kind[u]]
+
+    def with_heuristic(self, h_of_index: Callable[[Any], float]) -> Query:
+        """This query with ``h`` (a function of the space's indices) as its heuristic."""
+        names = self.table.names
+        h = h_of_index if names is None else (lambda u: h_of_index(names[u]))
+        return replace(self, h=h)
+
+    def result(self, found: bool, parent: dict, expanded: list, g: dict | None = None):
+        """The :class:`SearchResult` of a search that kept ``parent`` (and ``g``, unless BFS/DFS)."""
+        path = walk_back(parent, self.goal) if found else []
+        if g is None:
+            cost = _path_cost(self.table, path) if found else math.inf
+            return TreeSearchResult(self, path, cost, expanded, parent)
+        return SearchResult(self, path, g[self.goal] if found else math.inf, expanded, parent, g)
+
+
+def ask(algorithm: str, space, start, goal, trace, costs: str = "finite") -> Query:
+    """Check a search's arguments before any work and number them: its :class:`Query`.
+
+    ``costs``: ``"finite"`` refuses negative, infinite and overflowing edge costs
+    (Dijkstra, A*); ``"sums"`` (BFS, DFS) only costs so large that a path's cost
+    could overflow.  A* and the wavefront need a goal; the others search
+    everything reachable when ``goal`` is None.
+    """
+    trace = check_trace(trace)
+    start, goal, s, t = prepare(space, start, goal, _TITLES.get(algorithm, algorithm),
+                                need_goal=algorithm in ("astar", "wavefront"),
+                                check_costs=costs == "finite", check_sums=costs == "sums")
+    table = space.move_table()
+    rec = Trace(algorithm, table.node, space.node_label, start, goal) if trace else None
+    return Query(algorithm, space, table, start, goal, table.number(s),
+                 None if t is None else table.number(t), trace=rec)
+
+
+_TITLES = {"astar": "A*"}  # how messages name an algorithm
 
 
 def walk_back(parent: dict, goal) -> list:
@@ -155,20 +251,6 @@ def prepare(space, start, goal, algorithm: str, *, need_goal: bool = True,
     return start, goal, s, t
 
 
-def numbered(space, s, t):
-    """The space's move table, and ``s``/``t`` (space indices) as its numbers."""
-    table = space.move_table()
-    return table, table.number(s), (None if t is None else table.number(t))
-
-
-def numbered_h(table, h):
-    """``h`` (a function of the space's indices) as a function of the table's numbers."""
-    if h is None or table.names is None:
-        return h
-    names = table.names
-    return lambda u: h(names[u])
-
-
 def tree_sums(parent: dict, step, zero=0.0) -> dict:
     """For every node of a search tree, the sum of ``step(p, v)`` over the
     tree's edges from the root to it (with ``step`` = edge cost: its g; with
@@ -187,44 +269,8 @@ def tree_sums(parent: dict, step, zero=0.0) -> dict:
     return total
 
 
-def finish(algorithm: str, space, table, start, goal, s, t, found, g, parent, expanded,
-           trace, extra=None) -> SearchResult:
-    """Package the bookkeeping of a search as a :class:`SearchResult`.
-
-    ``s``, ``t`` and the keys of ``g``/``parent`` are numbers of ``table``
-    (the space's :class:`~lecturekit.graphs.MoveTable`); ``g=None`` (BFS,
-    DFS) means each node's g is the cost of its tree path, worked out only
-    if asked for.
-    """
-    if found:
-        path = walk_back(parent, t)
-        cost = g[t] if g is not None else _path_cost(table, path)
-    else:
-        path, cost = [], math.inf
-    if g is None:
-        def g(tree=parent):
-            return _renumber(table, tree_sums(tree, table.cost))
-    else:
-        g = _renumber(table, g)
-    if table.names is not None:  # a graph: back from numbers to its nodes
-        names = table.names
-        path = [names[u] for u in path]
-        expanded = [names[u] for u in expanded]
-        parent = {names[v]: (None if p is None else names[p]) for v, p in parent.items()}
-    return SearchResult(algorithm, space, start, goal, found=found, path_idx=path, cost=cost,
-                        expanded_idx=expanded, parent_idx=parent, g_idx=g, trace=trace,
-                        extra=extra)
-
-
 def _path_cost(table, path: list) -> float:
     cost = 0.0
     for u, v in zip(path, path[1:]):
         cost += table.cost(u, v)
     return cost
-
-
-def _renumber(table, values: dict) -> dict:
-    if table.names is None:
-        return values
-    names = table.names
-    return {names[u]: x for u, x in values.items()}

@@ -22,14 +22,47 @@ parents in the order the priority queue would pop them, CLOSED in expansion
 order, every g and back-pointer, the path to the current node.  Widgets,
 tables and exercise checkers read these states; none re-runs a search.
 
-The search records even less than the table lists.  Its ``expand`` record
-also holds the moves it is about to look at (the shared tuple from its
-:class:`~lecturekit.graphs.MoveTable`, not a copy), and after it come records
-only for the moves that changed something.  Every other move it looked at was
-a ``keep``, and :attr:`Trace.events` writes those in, in the search's order,
-when the events are first read.  So a keep costs the search nothing; on a
-grid, where most moves lead to a node already seen, keeps used to be most of
-what tracing cost.  :attr:`Trace.raw` holds the records as made.
+**The recorder.**  A search reports each moment to a recorder, by name, in
+the lecture's words (:class:`Recorder`): ``push(v, g, h, parent)``,
+``expand(u, moves)``, ``update(v, g, h, parent, g_old)``, ``reopen(...)``,
+``skip(u, ...)`` and ``done(goal, cost)``.  The library's loops call them
+behind one guard, ``if rec: rec.expand(u, moves)``, and a student's own
+search can call the same methods.  A :class:`Trace` is the recorder that
+keeps what it is told, as cheaply as it can, and replays it:
+
+- ``expand(u, moves)`` keeps the tuple of moves u is about to look at (the
+  move table's own, not a copy); afterwards the search reports only the moves
+  that changed something.  Every other move it looked at was a ``keep``, and
+  :attr:`Trace.events` writes those in, in the search's order, when the
+  events are first read.  So a keep costs the search nothing (on a grid most
+  moves lead to a node already seen).
+- BFS and DFS report a push during an expansion with the node alone; its g
+  and depth are its parent's plus the move.
+
+:attr:`Trace.raw` holds the records as made.  A ten-line search of one's own
+records the same way::
+
+    from collections import deque
+    from lecturekit.search import Trace
+
+    def my_bfs(graph, start, goal, rec):
+        frontier, parent = deque([start]), {start: None}
+        rec.push(start)
+        while frontier:
+            u = frontier.popleft()
+            rec.expand(u)
+            if u == goal:
+                return rec.done(u)
+            for v, _ in graph.neighbors(u):
+                if v not in parent:
+                    parent[v] = u
+                    frontier.append(v)
+                    rec.push(v, parent=u)
+        rec.done(None)
+
+    rec = Trace("bfs")
+    my_bfs(graph, "A", "F", rec)
+    rec.state_at(2).open        # what OPEN held after the second expansion
 
 A *step* is one expansion with everything it caused; step 0 is the start
 before anything was expanded.
@@ -45,7 +78,7 @@ from typing import Any, NamedTuple
 from lecturekit._validate import function, integer, shown
 from lecturekit.errors import InvalidInputError
 
-__all__ = ["Event", "Trace", "SearchState", "OpenEntry"]
+__all__ = ["Recorder", "Event", "Trace", "SearchState", "OpenEntry"]
 
 INF = math.inf
 _CHANGES = frozenset(("push", "update", "reopen"))  # the records that change a node's g
@@ -107,7 +140,42 @@ class SearchState:
         return [e.node for e in self.open]
 
 
-class Trace:
+class Recorder:
+    """The moments of a search, named once.  Every method here does nothing.
+
+    A search calls them as things happen; a recorder keeps what it wants of
+    them (:class:`Trace` keeps everything, for replay).  Nodes are whatever the
+    search works with; ``g`` is the cost from the start, ``h`` the heuristic.
+    """
+
+    def push(self, v, g=0.0, h=None, parent=None) -> None:
+        """``v`` is put on OPEN (the frontier) for the first time, reached from ``parent``."""
+
+    def expand(self, u, moves=()) -> None:
+        """``u`` is taken off OPEN and expanded.  ``moves``: the ``(d, cost)`` moves
+        (to ``u + d``) it is about to look at, when the search reads a move table."""
+
+    def update(self, v, g, h, parent, g_old) -> None:
+        """``v``, still on OPEN, gets a smaller g through ``parent``."""
+
+    def reopen(self, v, g, h, parent, g_old) -> None:
+        """``v``, already expanded (CLOSED), gets a smaller g and goes back on OPEN."""
+
+    def skip(self, u, g_entry=None, g_now=None) -> None:
+        """An old entry of ``u`` came off OPEN (``u`` was pushed again since, or expanded)."""
+
+    def done(self, goal=None, cost=None) -> None:
+        """The search stopped: ``goal`` expanded (``None``: OPEN ran empty)."""
+
+    def watch(self, **containers) -> None:
+        """Called once with the search's own containers (g, parent, ...); a test
+        recorder may compare them with the replay."""
+
+    def __bool__(self) -> bool:  # a recorder is there, even before it holds anything:
+        return True  # the searches' guard is ``if rec:``
+
+
+class Trace(Recorder):
     """The events one search recorded, and their replay.
 
     Parameters
@@ -135,23 +203,47 @@ class Trace:
         self.label = label
         self.start = start
         self.goal = goal
-        self.raw: list[tuple] = []
+        self.raw: list = []
+        self._bare = algorithm in ("bfs", "dfs", "wavefront")  # uninformed: pushes need no costs
+        self._listing = False  # an expansion that listed its moves is under way
         self._events: list[Event] | None = None
         self._bounds: list[int] | None = None
         self._source: list[int] | None = None
 
     # ---------------------------------------------------------------- recording
-    def emitter(self) -> Callable[[tuple], None]:
-        """The function a search calls with each event tuple."""
+    def _record(self, record) -> None:
+        """Keep one record (a test recorder may also copy the search's state here)."""
+        self.raw.append(record)
+
+    def _changed(self) -> None:
         self._events = self._bounds = self._source = None
-        return self.raw.append
 
-    def attach(self, **live) -> None:
-        """Called once by a search with its live containers (g, parent, ...).
+    def push(self, v, g=0.0, h=None, parent=None) -> None:
+        if self._listing and self._bare:  # BFS/DFS, during an expansion: the node says it all
+            self._record(v)
+        else:
+            self._changed()
+            self._record(("push", v, g, h, parent, None))
 
-        The recorder keeps nothing; a test recorder may override this to
-        compare the replay with what the algorithm really held.
-        """
+    def expand(self, u, moves=()) -> None:
+        self._changed()
+        self._listing = bool(moves)
+        self._record(("expand", u, moves))
+
+    def update(self, v, g, h, parent, g_old) -> None:
+        self._record(("update", v, g, h, parent, g_old))
+
+    def reopen(self, v, g, h, parent, g_old) -> None:
+        self._record(("reopen", v, g, h, parent, g_old))
+
+    def skip(self, u, g_entry=None, g_now=None) -> None:
+        self._listing = False
+        self._record(("stale", u, g_entry, None, None, g_now))
+
+    def done(self, goal=None, cost=None) -> None:
+        self._changed()
+        self._listing = False
+        self._record(("done", goal, cost, None, None, None))
 
     # ---------------------------------------------------------------- reading
     @property
@@ -165,50 +257,82 @@ class Trace:
         """The events of :attr:`raw`, and for each the raw record it came from
         (for a keep, the record before it).
 
-        After the ``expand`` record of ``u`` come the records of the moves
-        that changed something, in the order of the moves it lists; each other
-        move is a keep: ``v`` seen already (BFS, DFS), or a g through ``u`` no
-        better than the one ``v`` had (the g the records so far gave it).
-        BFS and DFS record a push as the bare number of the node pushed, and
-        no costs at all: a node's g and depth are its parent's plus the move
-        (as :func:`~lecturekit.search.result.tree_sums` works them out).
+        An ``expand`` record holds the expanded node and the moves it looked
+        at; its g, h and parent are the ones the records so far gave it.  After
+        it come the records of the moves that changed something, in the order
+        of its moves; each other move is a keep: ``v`` seen already (BFS, DFS),
+        or a g through ``u`` no better than the one ``v`` had.  BFS and DFS
+        record such a push as the bare node, and no costs at all: a node's g
+        and depth are its parent's plus the move (as
+        :func:`~lecturekit.search.result.tree_sums` works them out).
         """
         d = self._decode
-        informed = self.algorithm not in ("bfs", "dfs", "wavefront")
+        informed = not self._bare
         raw = self.raw
         events: list[Event] = []
         source: list[int] = []
-        g: dict = {}  # each node's g (and depth), as the records so far set it
+        g: dict = {}  # each node's g, h, parent and depth, as the records so far set them
+        h: dict = {}
+        parent: dict = {}
         depth: dict = {}
+
+        def node(n):
+            return None if n is None else d(n)
+
         i = 0
         while i < len(raw):
-            kind, u, g_u, h, p, old = raw[i][:6]
-            if kind in _CHANGES:  # (BFS and DFS record only the start's push in full)
-                g[u] = g_u
-                depth[u] = None if informed else old
-            elif not informed and u is not None:  # expand, stale, done: read off the tree
-                g_u = g[u]
-                old = depth[u] if kind == "expand" else None
-            events.append(Event(kind, None if u is None else d(u), g_u, h,
-                                None if p is None else d(p), old))
+            rec = raw[i]
+            kind, u = rec[0], rec[1]
+            if kind == "expand":
+                g_u, p, old = g.get(u), parent.get(u), (None if informed else depth.get(u))
+                events.append(Event("expand", d(u), g_u, h.get(u), node(p), old))
+            elif kind in _CHANGES:
+                _, u, g_u, h_u, p, old = rec
+                if not informed:
+                    old = 0 if p is None else depth.get(p, -1) + 1
+                    if g_u is None and p is None:
+                        g_u = 0.0
+                elif kind == "push" and p is not None:
+                    old = INF  # the g it had: none
+                g[u], h[u], parent[u], depth[u] = g_u, h_u, p, old
+                events.append(Event(kind, d(u), g_u, h_u, node(p), old))
+            else:  # stale, done
+                _, u, g_u, h_u, p, old = rec
+                if not informed and u is not None:  # read off the tree
+                    g_u = g.get(u)
+                events.append(Event(kind, node(u), g_u, h_u, node(p), old))
             source.append(i)
             i += 1
             if kind != "expand":
                 continue
-            for step, cost in raw[i - 1][6]:  # the moves u looked at, in its order
+            g_u = g.get(u)
+            for step, cost in rec[2]:  # the moves u looked at, in its order
                 v = u + step
-                rec = raw[i] if i < len(raw) else None
-                if not informed and rec == v:  # BFS/DFS pushed v
-                    g[v], depth[v] = g_u + cost, old + 1
+                nxt = raw[i] if i < len(raw) else None
+                if not informed and nxt == v and not isinstance(nxt, tuple):  # BFS/DFS pushed v
+                    g[v] = None if g_u is None else g_u + cost
+                    parent[v], depth[v] = u, depth.get(u, 0) + 1
                     events.append(Event("push", d(v), g[v], None, d(u), depth[v]))
-                elif informed and rec is not None and rec[1] == v and rec[0] in _CHANGES:
-                    k_v, _, g[v], h_v, _, old_v = rec
-                    events.append(Event(k_v, d(v), g[v], h_v, d(u), old_v))
+                elif (informed and isinstance(nxt, tuple) and nxt[0] in _CHANGES
+                      and nxt[1] == v):
+                    k_v, _, g[v], h[v], _, old_v = nxt
+                    parent[v] = u
+                    if k_v == "push":
+                        old_v = INF
+                    events.append(Event(k_v, d(v), g[v], h[v], d(u), old_v))
                 else:
                     g_keep, old_keep = (g_u + cost, g.get(v, INF)) if informed else (None, None)
                     events.append(Event("keep", d(v), g_keep, None, d(u), old_keep))
                     source.append(i - 1)
                     continue
+                source.append(i)
+                i += 1
+            # a search of one's own may push without listing its moves: bare nodes
+            while not informed and i < len(raw) and not isinstance(raw[i], tuple):
+                v = raw[i]
+                parent[v], depth[v] = u, depth.get(u, 0) + 1
+                g[v] = None
+                events.append(Event("push", d(v), None, None, d(u), depth[v]))
                 source.append(i)
                 i += 1
         return events, source

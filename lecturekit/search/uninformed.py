@@ -20,89 +20,78 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from dataclasses import replace
 
 import numpy as np
 
 from lecturekit.errors import InvalidInputError
-from lecturekit.search.result import (
-    SearchResult,
-    check_trace,
-    finish,
-    numbered,
-    prepare,
-    tree_sums,
-)
+from lecturekit.search.result import WavefrontResult, ask, tree_sums
 from lecturekit.search.trace import Trace
 
 __all__ = ["bfs", "dfs", "wavefront"]
 
 
-def uninformed(table, start, goal, lifo: bool, trace=None):
+def uninformed(query, lifo: bool, rec=None):
     """The shared loop of BFS (``lifo=False``) and DFS (``lifo=True``).
 
-    ``table`` is the space's :class:`~lecturekit.graphs.MoveTable`, ``start``
-    and ``goal`` its numbers.  Returns ``(found, parent, expanded)``.  The
-    search needs only the back-pointers; a node's cost and depth along the
-    tree follow from them (:func:`tree_sums`, and the trace works them out
-    the same way), so it keeps neither.
+    ``query`` is the search's :class:`~lecturekit.search.result.Query` (start
+    and goal are numbers of the space's move table), ``rec`` a
+    :class:`~lecturekit.search.trace.Recorder`.  Returns ``(found, parent,
+    expanded)``.  The search needs only the back-pointers; a node's cost and
+    depth along the tree follow from them (:func:`tree_sums`, and the trace
+    works them out the same way), so it keeps neither.
     """
-    kind, moves = table.kind, table.moves
+    start, goal = query.start, query.goal
     frontier = deque([start])
-    take = frontier.pop if lifo else frontier.popleft
-    push = frontier.append
+    take = frontier.pop if lifo else frontier.popleft  # DFS: the newest; BFS: the oldest
     parent = {start: None}
-    expanded: list = []
-    closed = set() if lifo else expanded  # (BFS expands a node only once: no set needed)
-    emit = None
-    if trace is not None:
-        emit = trace.emitter()
-        trace.attach(parent=parent, closed=closed, expanded=expanded, frontier=frontier)
-        emit(("push", start, 0.0, None, None, 0))
-    # BFS never re-adds a node it has seen (one with a parent); DFS re-adds one
-    # still waiting (the newer entry, deeper in the branch, is the one it will
-    # take), so it skips only the closed ones
+    closed = set()
+    expanded = []
+    # BFS never puts a node on the frontier twice (a node with a parent has been
+    # seen); DFS puts a waiting node on again (the newer entry, deeper in the
+    # branch, is the one it will take), so it skips only the closed ones
     seen = closed if lifo else parent
+    if rec:
+        rec.watch(parent=parent, closed=closed, expanded=expanded, frontier=frontier)
+        rec.push(start)
     found = False
 
     while frontier:
         u = take()
-        if lifo:
-            if u in closed:  # an older entry of a node already expanded
-                if emit:
-                    emit(("stale", u, None, None, None, None))
-                continue
-            closed.add(u)
+        if lifo and u in closed:  # DFS: an older entry of a node already expanded
+            if rec:
+                rec.skip(u)
+            continue
+        closed.add(u)
         expanded.append(u)
-        out = moves[kind[u]]  # u's moves: to u + d (see MoveTable; the costs are not used)
-        if lifo:
-            out = out[::-1]  # so the first neighbour ends on top of the stack
-        if emit:  # the moves it will look at; each push is recorded as the node's bare number
-            emit(("expand", u, None, None, parent[u], None, () if u == goal else out))
-        if u == goal:
+        if u == goal:  # the goal is tested when it is expanded
+            if rec:
+                rec.expand(u)
             found = True
             break
-        for d, _ in out:
-            v = u + d
+        moves = query.moves(u)  # (the costs are not used)
+        if lifo:
+            moves = moves[::-1]  # so that the first neighbour ends on top of the stack
+        if rec:
+            rec.expand(u, moves)
+        for d, _ in moves:
+            v = u + d  # (a move is an offset from u's number: see MoveTable)
             if v in seen:
                 continue
             parent[v] = u
-            push(v)
-            if emit:
-                emit(v)
+            frontier.append(v)
+            if rec:
+                rec.push(v, parent=u)
 
-    if emit:
-        emit(("done", goal if found else None, None, None, None, None))
+    if rec:
+        rec.done(goal if found else None)
     return found, parent, expanded
 
 
 def _run(name: str, space, start, goal, lifo: bool, trace: bool):
-    trace = check_trace(trace)
-    start, goal, s, t = prepare(space, start, goal, name, need_goal=False, check_costs=False,
-                                check_sums=True)
-    table, s, t = numbered(space, s, t)
-    rec = Trace(name, table.node, space.node_label, start, goal) if trace else None
-    found, parent, expanded = uninformed(table, s, t, lifo, rec)
-    return finish(name, space, table, start, goal, s, t, found, None, parent, expanded, rec)
+    query = ask(name, space, start, goal, trace, costs="sums")
+    found, parent, expanded = uninformed(query, lifo, query.trace)
+    return query.result(found, parent, expanded)
 
 
 def bfs(space, start, goal=None, *, trace: bool = False):
@@ -171,15 +160,18 @@ def wavefront(grid, start, goal, *, trace: bool = False):
     """
     from lecturekit.grids import GridMap
 
-    trace = check_trace(trace)
     if not isinstance(grid, GridMap):
         raise InvalidInputError(
             f"wavefront numbers the cells of a GridMap, got {type(grid).__name__}; "
             "use bfs for a Graph"
         )
-    start, goal, s, t = prepare(grid, start, goal, "wavefront", check_costs=False)
-    rec = Trace("wavefront", grid.node, grid.node_label, goal, None) if trace else None
-    _, parent, expanded = uninformed(grid.move_table(), t, None, False, rec)
+    query = ask("wavefront", grid, start, goal, trace, costs="none")
+    s, t = query.start, query.goal
+    # the wave is a BFS from the goal (with no goal of its own: it numbers everything)
+    wave = replace(query, start=t, goal=None, start_node=query.goal_node, goal_node=None,
+                   trace=None if query.trace is None else Trace(
+                       "wavefront", grid.node, grid.node_label, query.goal_node, None))
+    _, parent, expanded = uninformed(wave, False, wave.trace)
     depth = tree_sums(parent, lambda u, v: 1, zero=0)
     numbers = np.where(grid.occupancy, 1, 0).astype(int)
     for i, d in depth.items():
@@ -191,10 +183,10 @@ def wavefront(grid, start, goal, *, trace: bool = False):
     g_path = {s: 0.0}
     while found and path[-1] != t:
         here = path[-1]
-        nxt, cost = next((j, c) for j, c in grid.index_neighbors(here) if depth.get(j) == depth[here] - 1)
+        nxt, cost = next((here + d, c) for d, c in query.moves(here)
+                         if depth.get(here + d) == depth[here] - 1)
         back[nxt] = here
         g_path[nxt] = g_path[here] + cost
         path.append(nxt)
-    return SearchResult("wavefront", grid, start, goal, found=found, path_idx=path,
-                        cost=g_path[t] if found else math.inf, expanded_idx=expanded,
-                        parent_idx=back, g_idx=g_path, trace=rec, extra={"numbers": numbers})
+    return WavefrontResult(replace(query, trace=wave.trace), path,
+                           g_path[t] if found else math.inf, expanded, back, g_path, numbers)

@@ -124,8 +124,8 @@ class DStar(Replanner):
         self._h[X] = h_new
         self._t[X] = OPEN
         self._touch(X)
-        if self._emit:
-            self._emit(("insert", X, k, h_new, self._b.get(X), old_h))
+        if self._rec:
+            self._rec.insert(X, k, h_new, self._b.get(X), old_h)
 
     def modify_cost(self, X, Y, cval: float) -> float:
         """MODIFY-COST: the arc X → Y now costs ``cval``; if Y is CLOSED, put it back on OPEN.
@@ -161,15 +161,15 @@ class DStar(Replanner):
         self.delete(X)
         self._work.append(X)
         self._touch(X)
-        h, b, t, emit = self._h, self._b, self._t, self._emit
-        if emit:
-            emit(("expand", X, k_old, h[X], b.get(X), None))
+        h, b, t, rec = self._h, self._b, self._t, self._rec
+        if rec:
+            rec.expand(X, k_old, h[X], b.get(X))
         neighbours = self._around(X)
         if k_old < h[X]:
             # RAISE state: h(X) went up.  A neighbour whose h is no more than
             # k_old is already optimal: can X get a cheaper way through it?
-            if emit:
-                emit(("raise", X, k_old, h[X], b.get(X), None))
+            if rec:
+                rec.raise_state(X, k_old, h[X], b.get(X))
             for Y, _c_yx, c_xy in neighbours:
                 h_Y = h.get(Y, INF)
                 if h_Y <= k_old and h[X] > h_Y + c_xy:
@@ -177,14 +177,14 @@ class DStar(Replanner):
                     b[X] = Y
                     h[X] = h_Y + c_xy
                     self._touch(X)
-                    if emit:
-                        emit(("improve", X, h[X], None, Y, old))
+                    if rec:
+                        rec.improve(X, h[X], Y, old)
         if k_old == h[X]:
             # LOWER state: h(X) is optimal.  Give every neighbour that is NEW,
             # points to X with an out-of-date cost, or would be cheaper through
             # X, its cost through X.
-            if emit:
-                emit(("lower", X, k_old, h[X], b.get(X), None))
+            if rec:
+                rec.lower_state(X, k_old, h[X], b.get(X))
             for Y, c_yx, _c_xy in neighbours:
                 via_X = h[X] + c_yx
                 if (t.get(Y, NEW) == NEW

@@ -241,13 +241,13 @@ class DStarLite(Replanner):
                 self._queue(u, key)
         elif entry is not None:
             del self._U[u]  # U.Remove(u)
-        if self._emit:
-            self._emit(("update", u, g, rhs, None, key))
+        if self._rec:
+            self._rec.update(u, g, rhs, key)
 
     def compute_shortest_path(self) -> None:
         """ComputeShortestPath(): expand until no key in U is below the robot's key
         and rhs(s_start) <= g(s_start) (then rhs(s_start) is its cost to the goal)."""
-        g, rhs, U, goal, emit = self._g, self._rhs, self._U, self._goal, self._emit
+        g, rhs, U, goal, rec = self._g, self._rhs, self._U, self._goal, self._rec
         pred = self._map.index_predecessors  # = self._pred, one call fewer per expansion
         s_start = self._robot
         while (self.top_key() < self.calculate_key(s_start)
@@ -258,8 +258,8 @@ class DStarLite(Replanner):
             k_new = self.calculate_key(u)
             if k_old < k_new:  # the key was computed before the robot moved
                 self._queue(u, k_new)  # U.Update(u, k_new)
-                if emit:
-                    emit(("requeue", u, None, None, None, k_new))
+                if rec:
+                    rec.requeue(u, k_new)
             elif g.get(u, INF) > rhs[u]:
                 # overconsistent: g(u) becomes rhs(u), as in Dijkstra/A*
                 g_old = g.get(u, INF)
@@ -267,8 +267,8 @@ class DStarLite(Replanner):
                 del U[u]  # U.Remove(u)
                 self._work.append(u)
                 self._touch(u)
-                if emit:
-                    emit(("expand", u, g[u], rhs[u], None, g_old))
+                if rec:
+                    rec.expand(u, g[u], rhs[u], g_old)
                 g_u = g[u]
                 for s, c in pred(u):
                     if s != goal and c + g_u < rhs.get(s, INF):  # rhs(s) = min(rhs(s), c + g(u))
@@ -280,8 +280,8 @@ class DStarLite(Replanner):
                 g[u] = INF
                 self._work.append(u)
                 self._touch(u)
-                if emit:
-                    emit(("expand", u, INF, rhs.get(u, INF), None, g_old))
+                if rec:
+                    rec.expand(u, INF, rhs.get(u, INF), g_old)
                 for s, c in pred(u):
                     if rhs.get(s, INF) == c + g_old and s != goal:
                         self._set_rhs(s, self._min_succ(s))

@@ -18,7 +18,7 @@ from lecturekit.graphs import LARGEST, Graph
 from lecturekit.grids import GridMap
 from lecturekit.search.replan.states import obstacles_of
 from lecturekit.search.replan.trace import ReplanTrace
-from lecturekit.search.result import SearchResult, check_trace, prepare
+from lecturekit.search.result import Query, SearchResult, check_trace, prepare
 
 __all__ = ["Replanner", "checked_cost"]
 
@@ -78,7 +78,7 @@ class Replanner:
         self._changed: dict = {}  # (u, v) -> cost, every arc changed so far
         self.result: SearchResult | None = None
         self.trace = self.trace_class(self.algorithm, self._map, start, goal) if trace else None
-        self._emit = self.trace.emitter() if trace else None
+        self._rec = self.trace  # the recorder (None: not recording)
         self._initialize()
 
     # ---------------------------------------------------------------- reading
@@ -117,8 +117,8 @@ class Replanner:
         call = self._calls
         self._calls += 1
         self._note_change()
-        if self._emit:
-            self._emit(("replan", self._robot, self._robot_cost(), None, None, call))
+        if self._rec:
+            self._rec.replan(self._robot, self._robot_cost(), call)
         self._work = []
         kmin = self._search(first=call == 0)
         expanded = self._work
@@ -126,16 +126,14 @@ class Replanner:
         path, cost = self._read_path()
         if path and cost == INF:
             raise RuntimeError(f"{self.title} read a blocked path {path}: this is a bug")
-        if self._emit:
-            self._emit(("done", self._robot, cost, kmin, None, len(expanded)))
+        if self._rec:
+            self._rec.done(self._robot, cost, kmin, len(expanded))
         self._last_touched, self._touched = self._touched, {}
         self._dirty = False
         parent, values = self._result_maps(path)
-        self.result = SearchResult(
-            self.algorithm, self._map, self.robot, self.goal, found=bool(path), path_idx=path,
-            cost=cost, expanded_idx=expanded, parent_idx=parent, g_idx=values,
-            trace=self.trace,
-        )
+        query = Query(self.algorithm, self._map, None, self.robot, self.goal, self._robot,
+                      self._goal, trace=self.trace, decode=self._map.node)
+        self.result = SearchResult(query, path, cost, expanded, parent, values)
         return self.result
 
     def replan(self) -> SearchResult:
@@ -195,8 +193,8 @@ class Replanner:
         km_old, km_new = self._on_move(old, i)
         self._note_change()
         self._robot = i
-        if self._emit:
-            self._emit(("move", i, km_new, None, old, km_old))
+        if self._rec:
+            self._rec.move(i, old, km_new, km_old)
 
     def _set_cells(self, cells, blocked: bool, name: str) -> list:
         if not self._grid:
@@ -248,8 +246,8 @@ class Replanner:
                 self._blocked.add(i)
             else:
                 self._blocked.discard(i)
-            if self._emit:
-                self._emit(("block" if blocked else "free", i, None, None, None, None))
+            if self._rec:
+                (self._rec.block if blocked else self._rec.free)(i)
         for a in affected:  # scan for changed arc costs
             old = before[a]
             for bnode, c in grid.adjacent(a):
@@ -260,8 +258,8 @@ class Replanner:
     def _arc_changed(self, u, v, c_old: float, c_new: float) -> None:
         self._note_change()
         self._changed[(u, v)] = c_new
-        if self._emit:
-            self._emit(("cost", u, c_new, None, v, c_old))
+        if self._rec:
+            self._rec.cost_change(u, v, c_new, c_old)
         self._update_arc(u, v, c_old, c_new)
 
     def _note_change(self) -> None:

@@ -86,6 +86,33 @@ class ReplanTrace(Trace):
         self._events = []
         self._bounds_for = -1
 
+    # ---------------------------------------------------------------- recording
+    # What both planners report (each kept as one small tuple, see the table above).
+    def _record(self, record: tuple) -> None:
+        self.raw.append(record)
+
+    def replan(self, robot, cost, call) -> None:
+        """A ``plan()`` (call 0) or ``replan()`` begins with the robot at ``robot``."""
+        self._record(("replan", robot, cost, None, None, call))
+
+    def block(self, cell) -> None:
+        self._record(("block", cell, None, None, None, None))
+
+    def free(self, cell) -> None:
+        self._record(("free", cell, None, None, None, None))
+
+    def cost_change(self, u, v, new, old) -> None:
+        """The arc u → v now costs ``new`` (it cost ``old``)."""
+        self._record(("cost", u, new, None, v, old))
+
+    def move(self, robot, previous, km=None, km_old=None) -> None:
+        """The robot moved from ``previous`` to ``robot`` (D* Lite: km grew)."""
+        self._record(("move", robot, km, None, previous, km_old))
+
+    def done(self, robot, cost, k_min, expansions) -> None:
+        """The call finished after ``expansions`` expansions, path cost ``cost``."""
+        self._record(("done", robot, cost, k_min, None, expansions))
+
     @property
     def events(self) -> list[Event]:
         d = self._decode
@@ -221,6 +248,27 @@ class DStarTrace(ReplanTrace):
 
     _plan_words = "search backwards from the goal until the robot's node is CLOSED"
 
+    # ---------------------------------------------------------------- recording
+    def insert(self, X, k, h, b, h_old) -> None:
+        """INSERT(X, h): X on OPEN with key k (``h_old`` None: X was NEW)."""
+        self._record(("insert", X, k, h, b, h_old))
+
+    def expand(self, X, k, h, b) -> None:
+        """PROCESS-STATE takes X off OPEN."""
+        self._record(("expand", X, k, h, b, None))
+
+    def raise_state(self, X, k, h, b) -> None:
+        """X is a RAISE state (k < h)."""
+        self._record(("raise", X, k, h, b, None))
+
+    def improve(self, X, h, Y, h_old) -> None:
+        """RAISE state X lowered to h through Y."""
+        self._record(("improve", X, h, None, Y, h_old))
+
+    def lower_state(self, X, k, h, b) -> None:
+        """X is (now) a LOWER state (k = h)."""
+        self._record(("lower", X, k, h, b, None))
+
     def _fresh_values(self) -> dict:
         return {"h": {}, "k": {}, "tag": {}, "b": {}, "queue": {}, "counter": count()}
 
@@ -277,6 +325,19 @@ class DStarTrace(ReplanTrace):
 
 class DStarLiteTrace(ReplanTrace):
     """D* Lite's trace: its replay keeps g, rhs, the queue U and km."""
+
+    # ---------------------------------------------------------------- recording
+    def update(self, u, g, rhs, key) -> None:
+        """UpdateVertex(u): u's g and rhs, and its key in U (None: u left U)."""
+        self._record(("update", u, g, rhs, None, key))
+
+    def expand(self, u, g, rhs, g_old) -> None:
+        """u expanded: g ← rhs (overconsistent) or g ← ∞ (underconsistent)."""
+        self._record(("expand", u, g, rhs, None, g_old))
+
+    def requeue(self, u, key) -> None:
+        """u's key was out of date: queued again with ``key``."""
+        self._record(("requeue", u, None, None, None, key))
 
     def _fresh_values(self) -> dict:
         return {"g": {}, "rhs": {}, "queue": {}, "km": 0.0, "counter": count()}
