@@ -295,7 +295,7 @@ CASES = [
     (lambda: astar(grid8(), (0, 0), (2, 2), [1]), HE, "heuristic [1] is not a name, table or function"),
     (lambda: astar(grid8(), (0, 0), (2, 2), "manhatan"), HE, "unknown grid heuristic 'manhatan'"),
     # ---------------------------------------------------------------- the searches' door
-    (lambda: bfs(None, "A"), IE, "bfs searches a lecturekit Graph or GridMap, got NoneType"),
+    (lambda: bfs(None, "A"), IE, "BFS searches a lecturekit Graph or GridMap, got NoneType"),
     (lambda: dfs({"A": {}}, "A"), IE, "got dict"),
     (lambda: dijkstra(nx.path_graph(2), 0), IE, "got networkx.Graph; convert a networkx graph"),
     (lambda: astar(np.zeros((3, 3)), (0, 0), (2, 2)), IE, "got numpy.ndarray; make an occupancy array"),

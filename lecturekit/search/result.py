@@ -9,6 +9,7 @@ from typing import Any
 
 from lecturekit._validate import boolean
 from lecturekit.errors import InvalidInputError
+from lecturekit.search.algorithms import Algorithm
 from lecturekit.search.trace import Trace
 
 __all__ = ["SearchResult", "TreeSearchResult", "WavefrontResult", "Query", "ask", "prepare"]
@@ -184,8 +185,9 @@ def ask(algorithm: str, space, start, goal, trace, costs: str = "finite") -> Que
     everything reachable when ``goal`` is None.
     """
     trace = check_trace(trace)
-    start, goal, s, t = prepare(space, start, goal, _TITLES.get(algorithm, algorithm),
-                                need_goal=algorithm in ("astar", "wavefront"),
+    algorithm = Algorithm(algorithm)
+    start, goal, s, t = prepare(space, start, goal, algorithm.title,
+                                need_goal=algorithm in (Algorithm.ASTAR, Algorithm.WAVEFRONT),
                                 check_costs=costs == "finite", check_sums=costs == "sums")
     table = space.move_table()
     rec = Trace(algorithm, table.node, space.node_label, start, goal) if trace else None
@@ -193,7 +195,6 @@ def ask(algorithm: str, space, start, goal, trace, costs: str = "finite") -> Que
                  None if t is None else table.number(t), trace=rec)
 
 
-_TITLES = {"astar": "A*"}  # how messages name an algorithm
 
 
 def walk_back(parent: dict, goal) -> list:

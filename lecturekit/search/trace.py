@@ -77,6 +77,7 @@ from typing import Any, NamedTuple
 
 from lecturekit._validate import function, integer, shown
 from lecturekit.errors import InvalidInputError
+from lecturekit.search.algorithms import Algorithm
 
 __all__ = ["Recorder", "Event", "Trace", "SearchState", "OpenEntry"]
 
@@ -140,6 +141,16 @@ class SearchState:
         return [e.node for e in self.open]
 
 
+def _algorithm(name) -> Algorithm:
+    try:
+        return Algorithm(name)
+    except ValueError:
+        names = ", ".join(repr(a.value) for a in Algorithm)
+        raise InvalidInputError(
+            f"algorithm must be the search's name, got {shown(name)}; pass one of {names}"
+        ) from None
+
+
 class Recorder:
     """The moments of a search, named once.  Every method here does nothing.
 
@@ -191,20 +202,15 @@ class Trace(Recorder):
     #: first-in first-out and DFS last-in first-out.
     def __init__(self, algorithm: str, decode: Callable[[Any], Any] = lambda n: n,
                  label: Callable[[Any], str] = str, start=None, goal=None) -> None:
-        if not isinstance(algorithm, str):
-            raise InvalidInputError(
-                f"algorithm must be the search's name, got {shown(algorithm)}; "
-                "pass e.g. 'bfs', 'dfs', 'dijkstra' or 'astar'"
-            )
+        self.algorithm = _algorithm(algorithm)
         function("decode", decode, "pass a function from the search's numbers to nodes")
         function("label", label, "pass a function that writes a node, e.g. str")
-        self.algorithm = algorithm
         self._decode = decode
         self.label = label
         self.start = start
         self.goal = goal
         self.raw: list = []
-        self._bare = algorithm in ("bfs", "dfs", "wavefront")  # uninformed: pushes need no costs
+        self._bare = not self.algorithm.informed  # BFS, DFS: pushes need no costs
         self._listing = False  # an expansion that listed its moves is under way
         self._events: list[Event] | None = None
         self._bounds: list[int] | None = None
@@ -420,7 +426,7 @@ class Trace(Recorder):
         done = found = False
         reopened = []
         counter = 0
-        informed = self.algorithm not in ("bfs", "dfs", "wavefront")
+        informed = self.algorithm.informed
         for ev in events[:stop]:
             kind, n = ev.kind, ev.node
             if kind in ("push", "update", "reopen"):
@@ -446,7 +452,7 @@ class Trace(Recorder):
             entries = [OpenEntry(n, gg, hh, gg + hh, p) for n, (gg, hh, p, _) in order]
         else:
             order = sorted(open_.items(), key=lambda kv: kv[1][3],
-                           reverse=self.algorithm == "dfs")
+                           reverse=self.algorithm == Algorithm.DFS)
             entries = [OpenEntry(n, gg, None, None, p) for n, (gg, hh, p, _) in order]
         return SearchState(
             step=step, current=current, open=entries, closed=list(closed), g=g,
@@ -483,12 +489,12 @@ class Trace(Recorder):
                 f"closed must be a set of nodes, got {shown(closed)}; pass e.g. set(state.closed)"
             )
         L, num = self.label, self._num
-        informed = self.algorithm not in ("bfs", "dfs", "wavefront")
+        informed = self.algorithm.informed
         f_part = ""
-        if self.algorithm == "astar" and ev.h is not None and ev.g is not None:
+        if self.algorithm == Algorithm.ASTAR and ev.h is not None and ev.g is not None:
             f_part = f" (f = {num(ev.g)} + {num(ev.h)} = {num(ev.g + ev.h)})"
         if ev.kind == "expand":
-            if self.algorithm == "astar":
+            if self.algorithm == Algorithm.ASTAR:
                 return f"expand {L(ev.node)} (f={num(ev.g + ev.h)})"
             if informed:
                 return f"expand {L(ev.node)} (g={num(ev.g)})"
@@ -516,7 +522,7 @@ class Trace(Recorder):
                         "skip it")
             return f"pop {L(ev.node)} again: already expanded, skip"
         if ev.kind == "done":
-            if ev.node is None and self.algorithm == "wavefront":
+            if ev.node is None and self.algorithm == Algorithm.WAVEFRONT:
                 return "the wave has numbered every cell it can reach"
             if ev.node is None and self.goal is None:
                 return "OPEN is empty: every node that can be reached has been expanded"

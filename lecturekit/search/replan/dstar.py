@@ -6,6 +6,7 @@ import math
 from heapq import heappop, heappush
 from itertools import count
 
+from lecturekit.search.algorithms import Algorithm
 from lecturekit.search.replan.frame import Replanner
 from lecturekit.search.replan.paths import follow_pointers, path_cost, path_maps
 from lecturekit.search.replan.states import CLOSED, NEW, OPEN, DStarState
@@ -71,7 +72,7 @@ class DStar(Replanner):
     ('CLOSED', inf)
     """
 
-    algorithm = "dstar"
+    algorithm = Algorithm.DSTAR
     title = "D*"
     trace_class = DStarTrace
 

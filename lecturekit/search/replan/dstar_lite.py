@@ -11,6 +11,7 @@ from lecturekit._validate import accepts, shown
 from lecturekit.errors import HeuristicError
 from lecturekit.graphs import heuristic_value
 from lecturekit.grids import GridMap
+from lecturekit.search.algorithms import Algorithm
 from lecturekit.search.replan.frame import Replanner
 from lecturekit.search.replan.paths import descend, path_maps
 from lecturekit.search.replan.states import DStarLiteState
@@ -109,7 +110,7 @@ class DStarLite(Replanner):
     (['R', 'B', 'G'], 4.0)
     """
 
-    algorithm = "dstar_lite"
+    algorithm = Algorithm.DSTAR_LITE
     title = "D* Lite"
     trace_class = DStarLiteTrace
 
