@@ -102,9 +102,9 @@ def finite_array(name: str, values: Any, fix: str, empty_ok: bool = False) -> np
     if bad.size:
         index = np.unravel_index(bad[0], array.shape)
         where = ", ".join(str(int(i)) for i in index)
+        entry = f"{name}[{where}]" if array.ndim else name
         raise InvalidInputError(
-            f"{name} must hold finite numbers, but {name}[{where}] = {float(array[index])!r}; "
-            f"{fix}"
+            f"{name} must hold finite numbers, but {entry} = {float(array[index])!r}; {fix}"
         )
     return array
 

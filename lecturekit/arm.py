@@ -30,16 +30,9 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from lecturekit._validate import choice, finite_array, positive
 from lecturekit.errors import InvalidInputError, UnreachablePointError
-from lecturekit.trajectory import (
-    JointTrajectory,
-    Trajectory,
-    _choice,
-    _finite_array,
-    _fmt,
-    _positive,
-    joint_trajectory,
-)
+from lecturekit.trajectory import JointTrajectory, Trajectory, _fmt, joint_trajectory
 
 __all__ = ["TwoLinkArm", "IKSolutions", "ELBOWS"]
 
@@ -48,6 +41,13 @@ ELBOWS = ("up", "down")
 
 _FIX_JOINT = "give the joint angle in degrees as a finite number"
 _FIX_POINT = "give the point's coordinates as finite numbers, in the units of the link lengths"
+
+#: Link lengths lie between these (in any one unit): far outside, the squares in
+#: the inverse kinematics over- or underflow.
+_MIN_LENGTH, _MAX_LENGTH = 1e-100, 1e100
+#: The longer link may be at most this many times the shorter one: the inverse
+#: kinematics loses about log10(ratio) of its 16 digits to cancellation.
+_MAX_RATIO = 1e6
 
 
 class IKSolutions(NamedTuple):
@@ -67,7 +67,9 @@ class TwoLinkArm:
     Parameters
     ----------
     l1, l2 : float
-        Link lengths, > 0 (any length unit; points use the same unit).
+        Link lengths, > 0 (any length unit; points use the same unit), from
+        1e-100 to 1e100, the longer at most 1e6 times the shorter (beyond
+        that the inverse kinematics loses its precision to cancellation).
 
     Examples
     --------
@@ -79,8 +81,25 @@ class TwoLinkArm:
     """
 
     def __init__(self, l1: float, l2: float):
-        self._l1 = _positive("l1", l1, "length units", "give the length of link 1, e.g. 1.0")
-        self._l2 = _positive("l2", l2, "length units", "give the length of link 2, e.g. 1.0")
+        lengths = []
+        for name, value in (("l1", l1), ("l2", l2)):
+            fix = f"give the length of link {name[1]}, e.g. 1.0"
+            length = positive(name, value, "length units", fix)
+            if not _MIN_LENGTH <= length <= _MAX_LENGTH:
+                raise InvalidInputError(
+                    f"{name} = {length!r} is outside the link lengths lecturekit computes with, "
+                    f"{_MIN_LENGTH:g} to {_MAX_LENGTH:g} (their squares would over- or "
+                    f"underflow); {fix} (choose a unit that keeps the lengths near 1)"
+                )
+            lengths.append(length)
+        self._l1, self._l2 = lengths
+        ratio = max(lengths) / min(lengths)
+        if ratio > _MAX_RATIO:
+            raise InvalidInputError(
+                f"l1 = {self._l1!r} and l2 = {self._l2!r} differ by a factor of {ratio:.3g}, more "
+                f"than {_MAX_RATIO:g}: next to the longer link the shorter one is lost in rounding "
+                "and the inverse kinematics would be wrong; give links of comparable length"
+            )
 
     @property
     def l1(self) -> float:
@@ -104,8 +123,8 @@ class TwoLinkArm:
     @staticmethod
     def _pair(names: tuple[str, str], first: Any, second: Any, fix: str) -> list[np.ndarray]:
         """Two checked arrays of one shape (theta1/theta2 or x/y)."""
-        a = _finite_array(names[0], first, fix)
-        b = _finite_array(names[1], second, fix)
+        a = finite_array(names[0], first, fix)
+        b = finite_array(names[1], second, fix)
         try:
             return np.broadcast_arrays(a, b)
         except ValueError:
@@ -156,7 +175,8 @@ class TwoLinkArm:
         xs, ys = self._points(x, y)
         inner, outer = self.reach
         tolerance = 1e-9 * outer
-        distance = np.hypot(xs, ys)
+        with np.errstate(over="ignore"):  # beyond float range: inf, out of reach
+            distance = np.hypot(xs, ys)
         inside = (distance >= inner - tolerance) & (distance <= outer + tolerance)
         return bool(inside) if inside.ndim == 0 else inside
 
@@ -194,10 +214,11 @@ class TwoLinkArm:
         ...
         lecturekit.errors.UnreachablePointError: point (3, 0) is out of reach: ...
         """
-        elbow = _choice("elbow", elbow, ELBOWS)
+        elbow = choice("elbow", elbow, ELBOWS)
         xs, ys = self._points(x, y)
         inner, outer = self.reach
-        distance = np.hypot(xs, ys)
+        with np.errstate(over="ignore"):  # beyond float range: inf, out of reach
+            distance = np.hypot(xs, ys)
         tolerance = 1e-9 * outer
         outside = (distance < inner - tolerance) | (distance > outer + tolerance)
         if outside.any():
@@ -257,7 +278,8 @@ class TwoLinkArm:
 
     @staticmethod
     def _two_joints(traj: Any) -> JointTrajectory:
-        if isinstance(traj, (list, tuple)) and all(isinstance(j, Trajectory) for j in traj):
+        if isinstance(traj, (list, tuple)) and traj and all(isinstance(j, Trajectory)
+                                                            for j in traj):
             traj = JointTrajectory(traj)
         if not isinstance(traj, JointTrajectory) or traj.n_joints != 2:
             joints = getattr(traj, "n_joints", None)
@@ -313,14 +335,19 @@ class TwoLinkArm:
         >>> [round(float(v), 9) for v in end]
         [-0.5, 1.5]
         """
-        elbow = _choice("elbow", elbow, ELBOWS)
-        points = _finite_array("points_xy", points_xy, _FIX_POINT)
+        elbow = choice("elbow", elbow, ELBOWS)
+        points = finite_array("points_xy", points_xy, _FIX_POINT)
         if points.ndim != 2 or points.shape[1] != 2:
             raise InvalidInputError(
                 f"points_xy must be a list of (x, y) pairs, got shape {points.shape}; "
                 "give e.g. [(1.5, 0.5), (0.6, 1.4), (-0.5, 1.5)]"
             )
-        stamps = _finite_array("times", times, "give one time in seconds per point")
+        if len(points) < 2:
+            raise InvalidInputError(
+                f"points_xy has {len(points)} point; a move needs at least 2 (a start and a "
+                "goal), e.g. [(1.5, 0.5), (-0.5, 1.5)]"
+            )
+        stamps = finite_array("times", times, "give one time in seconds per point")
         if stamps.ndim == 1 and len(stamps) != len(points):
             raise InvalidInputError(
                 f"points_xy has {len(points)} points but times has {len(stamps)}; "

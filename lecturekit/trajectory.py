@@ -50,7 +50,9 @@ from numpy.polynomial import polynomial as npoly
 from lecturekit._validate import choice as _choice
 from lecturekit._validate import finite as _finite
 from lecturekit._validate import finite_array as _finite_array
+from lecturekit._validate import items as _items
 from lecturekit._validate import positive as _positive
+from lecturekit._validate import shown as _shown
 from lecturekit.errors import InvalidInputError
 
 __all__ = [
@@ -81,26 +83,120 @@ MODES = ("stop", "heuristic", "smooth")
 
 _SYMBOLS = ("θ", "θ\u0307", "θ\u0308", "θ\u20db")  # θ, θ̇, θ̈, θ⃛
 _SUPERSCRIPT = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
-_MAX_SAMPLES = 1_000_000
 _FIX_ANGLE = "give the angle in degrees as a finite number"
 _FIX_VELOCITY = "give the joint velocity in deg/s as a finite number (0 for rest)"
 _FIX_ACCELERATION = "give the joint acceleration in deg/s² as a finite number (0 for none)"
 _FIX_DURATION = "give the duration of the move in seconds"
 _FIX_T0 = "give the start time in seconds"
 
+# The numbers this module computes with (see the Notes of cubic()).
+#: Most samples :meth:`Trajectory.sample` makes (about 32 MB of floats per joint).
+_MAX_SAMPLES = 1_000_000
+#: Shortest and longest duration of a move or a segment, in seconds: a microsecond
+#: to about 11.6 days.  A cubic's a3 scales like 1/tf³ (a quintic's a5 like 1/tf⁵),
+#: so far outside this range the coefficients over- or underflow.
+_MIN_DURATION = 1e-6
+_MAX_DURATION = 1e6
+#: A segment may start at most this many durations away from time 0; beyond
+#: that, floats near t0 are too coarse to tell the times inside the move apart
+#: (at the limit they are spaced 2.2e-10 durations apart).
+_MAX_T0_RATIO = 1e6
+#: Largest |θ|, |θ̇|, |θ̈| or |θ⃛| a polynomial may reach over its segment.
+_MAX_VALUE = 1e300
+#: Highest degree of a :class:`PolynomialSegment`.
+_MAX_DEGREE = 20
+
 
 # --------------------------------------------------------------------------
-# input checks (shared with lecturekit.arm)
+# input checks
 # --------------------------------------------------------------------------
+def _check_duration(name: str, value: Any, fix: str = _FIX_DURATION) -> float:
+    """``value`` as a duration in seconds within [_MIN_DURATION, _MAX_DURATION]."""
+    duration = _positive(name, value, "seconds", fix)
+    if not _MIN_DURATION <= duration <= _MAX_DURATION:
+        raise InvalidInputError(
+            f"{name} = {duration!r} s is outside the durations lecturekit plans with, "
+            f"{_MIN_DURATION:g} s to {_MAX_DURATION:g} s (a microsecond to about 11.6 days; "
+            "far outside, the coefficients, which scale like 1/tf³, overflow); "
+            f"{fix}, from {_MIN_DURATION:g} to {_MAX_DURATION:g}"
+        )
+    return duration
+
+
+def _check_start(name: str, t0: float, duration: float, duration_name: str,
+                 fix: str = "") -> float:
+    """Refuse a start time so far from 0 that the times inside the move lose their precision."""
+    limit = _MAX_T0_RATIO * duration
+    if abs(t0) > limit:
+        fix = fix or (f"measure time from the start of the move ({name} = 0) or from a nearer "
+                      "origin")
+        raise InvalidInputError(
+            f"{name} = {t0!r} s is too far from time 0 for a move of {duration_name} = "
+            f"{duration!r} s: floats near {name} are {float(np.spacing(abs(t0))):.3g} s apart, so "
+            f"times inside the move lose their precision (the limit is |{name}| <= 1e6 × "
+            f"{duration_name} = {limit:g} s); {fix}"
+        )
+    return t0
+
+
 def _move(theta0: Any, thetaf: Any, tf: Any, v0: Any, vf: Any) -> tuple[float, ...]:
     """Check the arguments of a single move: angles, duration, end velocities."""
     return (
         _finite("theta0", theta0, "give the start angle in degrees"),
         _finite("thetaf", thetaf, "give the goal angle in degrees"),
-        _positive("tf", tf, "seconds", _FIX_DURATION),
+        _check_duration("tf", tf),
         _finite("v0", v0, _FIX_VELOCITY),
         _finite("vf", vf, _FIX_VELOCITY),
     )
+
+
+def _largest_value(coefficients: Any, duration: float) -> float:
+    """A bound on |θ|, |θ̇|, |θ̈| and |θ⃛| of the polynomial over [0, duration] (inf or nan
+    when it overflows).
+
+    For every order: the sum over j of |a_j| j!/(j - order)! max(1, duration)^(j - order),
+    which also bounds every intermediate value of Horner's scheme.
+    """
+    magnitudes = [abs(float(c)) for c in coefficients]
+    span = max(1.0, float(duration))  # at most 1e6, so span ** 20 cannot overflow
+    worst = 0.0
+    for order in range(4):
+        total = 0.0
+        for j in range(order, len(magnitudes)):
+            if magnitudes[j]:
+                total += magnitudes[j] * math.perm(j, order) * span ** (j - order)
+        if not total <= worst:  # larger, or nan
+            worst = total
+            if math.isnan(total):
+                break
+    return worst
+
+
+def _too_large(bound: float) -> bool:
+    return not bound <= _MAX_VALUE  # true for nan too
+
+
+def _reach(bound: float) -> str:
+    """How a too large bound is put in a message."""
+    size = f"of about {bound:.3g}" if math.isfinite(bound) else "so large that they overflow"
+    return f"{size}, beyond the {_MAX_VALUE:g} lecturekit computes with"
+
+
+def _index(index: Any, size: int, what: str) -> Any:
+    """``index`` if it picks an item (or a slice) of ``size`` items, else an error."""
+    if isinstance(index, slice):
+        return index
+    if isinstance(index, (bool, np.bool_)) or not isinstance(index, (int, np.integer)):
+        raise InvalidInputError(
+            f"index must be a whole number (or a slice), got {_shown(index)}; e.g. [0] for the "
+            f"first {what}"
+        )
+    if not -size <= index < size:
+        raise InvalidInputError(
+            f"index {int(index)} is out of range: there are {size} {what}s; give 0 to {size - 1} "
+            "(or -1 for the last)"
+        )
+    return int(index)
 
 
 def _width(text: str) -> int:
@@ -142,6 +238,18 @@ def _fmt(value: float) -> str:
     if abs(value) < 1e-12:
         return "0"
     return f"{value:.6g}"
+
+
+def _coefficient_texts(coefficients: Sequence[float], duration: float) -> list[str]:
+    """a0, a1, ... as :func:`_fmt` writes them, except that a coefficient below 1e-12 is
+    written as itself, not 0, when its term a_k τ^k matters over the segment (above 1e-12
+    of the largest term): rounding noise still reads 0, but the small a3 of a long move
+    does not."""
+    values = [float(c) for c in coefficients]
+    terms = [abs(c) * float(duration) ** k if c else 0.0 for k, c in enumerate(values)]
+    largest = max(terms, default=0.0)
+    return [f"{c:.6g}" if c and abs(c) < 1e-12 and term > 1e-12 * largest else _fmt(c)
+            for c, term in zip(values, terms, strict=True)]
 
 
 # --------------------------------------------------------------------------
@@ -205,7 +313,12 @@ class CoefficientTable:
     """
 
     def __init__(self, rows: Sequence[CoefficientRow]):
-        self.rows: tuple[CoefficientRow, ...] = tuple(rows)
+        fix = "build the table with trajectory.coefficient_table()"
+        self.rows: tuple[CoefficientRow, ...] = tuple(_items("rows", rows, fix))
+        if not self.rows or not all(isinstance(row, CoefficientRow) for row in self.rows):
+            raise InvalidInputError(
+                f"rows must be a non-empty list of CoefficientRow, got {_shown(self.rows)}; {fix}"
+            )
         self._joints = len({row.joint for row in self.rows}) > 1
         self._width = max(len(row.coefficients) for row in self.rows)
 
@@ -225,9 +338,12 @@ class CoefficientTable:
         return out
 
     def _cells(self) -> list[list[str]]:
-        return [
-            [str(v) if isinstance(v, int) else _fmt(v) for v in row] for row in self.as_lists()
-        ]
+        cells = []
+        for row, values in zip(self.rows, self.as_lists(), strict=True):
+            head = len(values) - self._width
+            cells.append([str(v) if isinstance(v, int) else _fmt(v) for v in values[:head]]
+                         + _coefficient_texts(values[head:], row.t_end - row.t_start))
+        return cells
 
     def __len__(self) -> int:
         return len(self.rows)
@@ -236,7 +352,7 @@ class CoefficientTable:
         return iter(self.rows)
 
     def __getitem__(self, index: int) -> CoefficientRow:
-        return self.rows[index]
+        return self.rows[_index(index, len(self.rows), "row")]
 
     def __str__(self) -> str:
         return "\n".join(_text_table([list(self.columns)] + self._cells(), right=True))
@@ -257,6 +373,12 @@ class Trajectory:
     _t0: float
     _tf: float
     _duration: float
+
+    def __init__(self, *args: Any, **kwargs: Any):
+        raise InvalidInputError(
+            "Trajectory is only the interface the trajectories share, not a trajectory; "
+            "build one with cubic(), quintic(), via_points() or joint_trajectory()"
+        )
 
     @property
     def t0(self) -> float:
@@ -293,7 +415,7 @@ class Trajectory:
         times = _finite_array(
             "t", t, f"give times in seconds between {self._t0} and {self._tf}", empty_ok=True
         )
-        tolerance = 1e-9 * max(1.0, abs(self._t0), abs(self._tf))
+        tolerance = self._tolerance()
         outside = (times < self._t0 - tolerance) | (times > self._tf + tolerance)
         if outside.any():
             bad = float(times[outside].flat[0])
@@ -305,6 +427,10 @@ class Trajectory:
         values = self._evaluate(flat, order)
         values = values.reshape(times.shape + values.shape[1:])
         return float(values) if values.ndim == 0 else values
+
+    def _tolerance(self) -> float:
+        """How far outside [t0, tf] a time may lie (rounding): 1e-9 of the duration."""
+        return 1e-9 * self._duration + 4 * float(np.spacing(max(abs(self._t0), abs(self._tf))))
 
     def position(self, t: Any) -> Any:
         """Angle θ(t) in degrees; ``t`` in seconds, a number or an array."""
@@ -323,15 +449,25 @@ class Trajectory:
 
         The number of steps is ``round(duration / dt)`` (at least 1), so the
         step is exactly ``dt`` whenever ``dt`` divides the duration, and
-        otherwise the nearest step that does.
+        otherwise the nearest step that does. ``dt`` may not exceed the
+        duration, nor be so small that the grid would hold more than
+        1,000,000 steps.
         """
-        step = _positive("dt", dt, "seconds", "give the sampling step in seconds, e.g. 0.1")
-        count = max(1, round(self._duration / step))
-        if count > _MAX_SAMPLES:
+        fix = "give the sampling step in seconds, e.g. 0.1"
+        step = _positive("dt", dt, "seconds", fix)
+        duration = self._duration
+        if step > duration * (1 + 1e-9):
             raise InvalidInputError(
-                f"dt = {step!r} s gives {count} samples over {_fmt(self._duration)} s; "
-                f"use a dt of at least {self._duration / _MAX_SAMPLES:.3g} s"
+                f"dt = {step!r} s is longer than the move, which lasts {duration!r} s; "
+                f"give a dt of at most {duration!r} s, e.g. {duration / 40:.3g}"
             )
+        if step * _MAX_SAMPLES < duration:
+            raise InvalidInputError(
+                f"dt = {step!r} s gives {duration / step:.3g} samples over {duration!r} s, more "
+                f"than the {_MAX_SAMPLES:,} allowed; use a dt of at least "
+                f"{duration / _MAX_SAMPLES:.3g} s"
+            )
+        count = max(1, round(duration / step))
         return np.linspace(self._t0, self._tf, count + 1)
 
     def sample(self, dt: float = 0.1) -> TrajectorySample:
@@ -369,13 +505,21 @@ def _derivative_factors(order: int, tau: float, size: int) -> np.ndarray:
     return row
 
 
-def _poly_text(coefficients: Sequence[float], name: str) -> str:
-    """``θ(t) = 20 + 9 t² - 1.5 t³``."""
+def _poly_text(coefficients: Sequence[float], name: str, duration: float | None = None) -> str:
+    """``θ(t) = 20 + 9 t² - 1.5 t³``.
+
+    With the segment's ``duration``, a tiny coefficient whose term matters over the
+    segment is written out (see :func:`_coefficient_texts`); without, it reads 0.
+    """
+    if duration is None:
+        texts = [_fmt(c) for c in coefficients]
+    else:
+        texts = _coefficient_texts(coefficients, duration)
     terms = []
-    for power, c in enumerate(coefficients):
-        if _fmt(c) == "0":
+    for power, (c, text) in enumerate(zip(coefficients, texts, strict=True)):
+        if text == "0":
             continue
-        magnitude = _fmt(abs(c))
+        magnitude = text.lstrip("-")
         variable = _power_text(power)
         if variable and magnitude == "1":
             magnitude = ""
@@ -398,11 +542,15 @@ class PolynomialSegment(Trajectory):
     Parameters
     ----------
     coefficients : sequence of float
-        a0, a1, a2, ... (lowest power first), angles in degrees.
+        a0, a1, a2, ... (lowest power first), angles in degrees; at most 21
+        (degree 20).
     duration : float
-        Length of the segment in seconds, > 0.
+        Length of the segment in seconds, from 1e-6 to 1e6.
     t0 : float, optional
-        Absolute start time in seconds.
+        Absolute start time in seconds, at most 1e6 durations from 0.
+
+    The polynomial and its first three derivatives must stay below 1e300 in
+    magnitude over the segment.
 
     Examples
     --------
@@ -422,12 +570,28 @@ class PolynomialSegment(Trajectory):
                 f"coefficients must be one flat list a0, a1, ..., got shape {coefficients.shape}; "
                 "make one PolynomialSegment per joint"
             )
-        self._duration = _positive("duration", duration, "seconds", _FIX_DURATION)
-        self._t0 = _finite("t0", t0, _FIX_T0)
+        if len(coefficients) > _MAX_DEGREE + 1:
+            raise InvalidInputError(
+                f"coefficients has {len(coefficients)} entries, a polynomial of degree "
+                f"{len(coefficients) - 1}; give at most {_MAX_DEGREE + 1} (degree {_MAX_DEGREE})"
+            )
+        self._duration = _check_duration("duration", duration, "give the length of the segment "
+                                         "in seconds")
+        self._t0 = _check_start("t0", _finite("t0", t0, _FIX_T0), self._duration, "duration")
         self._tf = self._t0 + self._duration
+        bound = _largest_value(coefficients, self._duration)
+        if _too_large(bound):
+            raise InvalidInputError(self._too_large_message(coefficients, bound))
         self._coefficients = coefficients
         self._derivatives = [coefficients] + [npoly.polyder(coefficients, k) for k in (1, 2, 3)]
         self._end_values: dict[int, float] = {}
+
+    def _too_large_message(self, coefficients: np.ndarray, bound: float) -> str:
+        return (
+            f"the polynomial with coefficients {_shown(coefficients.tolist())} reaches values "
+            f"(θ or a derivative) {_reach(bound)} within its {self._duration!r} s; give smaller "
+            "coefficients or a shorter duration"
+        )
 
     @property
     def coefficients(self) -> tuple[float, ...]:
@@ -448,7 +612,14 @@ class PolynomialSegment(Trajectory):
 
     def _extreme(self, order: int) -> Peak:
         taus = [0.0, self._duration]
-        slope = np.trim_zeros(self._derivatives[order + 1], "b")
+        slope = self._derivatives[order + 1]
+        # leave out the highest powers whose terms are negligible over the segment
+        # (they would only add roots far outside it, and overflow the companion matrix)
+        with np.errstate(all="ignore"):
+            terms = np.abs(slope) * self._duration ** np.arange(len(slope))
+        largest = float(terms.max()) if terms.size else 0.0
+        kept = np.flatnonzero(terms > 1e-15 * largest)
+        slope = slope[: kept[-1] + 1] if kept.size else slope[:0]
         if slope.size > 1:
             roots = np.atleast_1d(npoly.polyroots(slope))
             real = roots[np.abs(np.imag(roots)) <= 1e-9 * np.maximum(1.0, np.abs(roots))].real
@@ -463,7 +634,7 @@ class PolynomialSegment(Trajectory):
         return [CoefficientRow(1, 1, self._t0, self._tf, self.coefficients)]
 
     def __repr__(self) -> str:
-        coefficients = ", ".join(_fmt(c) for c in self._coefficients)
+        coefficients = ", ".join(_coefficient_texts(self._coefficients, self._duration))
         return (
             f"PolynomialSegment(coefficients=({coefficients}), duration={_fmt(self._duration)}, "
             f"t0={_fmt(self._t0)})"
@@ -484,8 +655,12 @@ class _BoundaryValuePolynomial(PolynomialSegment):
         end: Sequence[float],
         arguments: dict[str, float],
     ):
-        super().__init__(coefficients, duration, t0)
         self._arguments = arguments
+        coefficients = np.array(coefficients, dtype=float)
+        bound = _largest_value(coefficients, duration)  # an overflow shows as inf or nan
+        if _too_large(bound):
+            raise InvalidInputError(self._too_large_message(coefficients, bound))
+        super().__init__(coefficients, duration, t0)
         self._start = tuple(float(v) for v in start)
         self._end = tuple(float(v) for v in end)
         self._end_values = dict(enumerate(self._end))
@@ -549,14 +724,22 @@ class _BoundaryValuePolynomial(PolynomialSegment):
                 right = f"{_linear_text(terms)} = {_fmt(rest)}"
             left = f"{_SYMBOLS[order]}({_fmt(tau)}) = {_fmt(value)}"
             lines.append(f"  {_ljust(left, 16)}⇒  {right}")
-        solution = (f"{n} = {_fmt(c)}" for n, c in zip(names, self._coefficients, strict=True))
+        texts = _coefficient_texts(self._coefficients, duration)
+        solution = (f"{n} = {c}" for n, c in zip(names, texts, strict=True))
         lines.append("Solution: " + ", ".join(solution))
-        lines += ["  " + _poly_text(self._derivatives[k], _SYMBOLS[k]) for k in range(3)]
+        lines += ["  " + _poly_text(self._derivatives[k], _SYMBOLS[k], duration) for k in range(3)]
         return _Text("\n".join(lines))
+
+    def _too_large_message(self, coefficients: np.ndarray, bound: float) -> str:
+        arguments = ", ".join(f"{k}={v!r}" for k, v in self._arguments.items())
+        return (
+            f"{self._kind.lower()}({arguments}) would reach angles, velocities or accelerations "
+            f"{_reach(bound)}; give smaller angles and velocities, or a longer tf"
+        )
 
     def __repr__(self) -> str:
         arguments = ", ".join(f"{k}={_fmt(v)}" for k, v in self._arguments.items())
-        coefficients = ", ".join(_fmt(c) for c in self._coefficients)
+        coefficients = ", ".join(_coefficient_texts(self._coefficients, self._duration))
         return f"{self._kind}Trajectory({arguments}; coefficients ({coefficients}))"
 
 
@@ -602,7 +785,7 @@ class CubicTrajectory(_BoundaryValuePolynomial):
         t0: float = 0.0,
     ):
         theta0, thetaf, duration, v0, vf = _move(theta0, thetaf, tf, v0, vf)
-        t0 = _finite("t0", t0, _FIX_T0)
+        t0 = _check_start("t0", _finite("t0", t0, _FIX_T0), duration, "tf")
         change = thetaf - theta0
         a2 = (3 * change - (2 * v0 + vf) * duration) / duration**2
         a3 = (-2 * change + (v0 + vf) * duration) / duration**3
@@ -632,7 +815,7 @@ class QuinticTrajectory(_BoundaryValuePolynomial):
         theta0, thetaf, T, v0, vf = _move(theta0, thetaf, tf, v0, vf)
         acc0 = _finite("acc0", acc0, _FIX_ACCELERATION)
         accf = _finite("accf", accf, _FIX_ACCELERATION)
-        t0 = _finite("t0", t0, _FIX_T0)
+        t0 = _check_start("t0", _finite("t0", t0, _FIX_T0), T, "tf")
         h = thetaf - theta0
         a3 = (20 * h - (8 * vf + 12 * v0) * T - (3 * acc0 - accf) * T**2) / (2 * T**3)
         a4 = (-30 * h + (14 * vf + 16 * v0) * T + (3 * acc0 - 2 * accf) * T**2) / (2 * T**4)
@@ -687,7 +870,18 @@ def cubic(
     Raises
     ------
     InvalidInputError
-        ``tf <= 0`` or a value that is not a finite number.
+        ``tf <= 0`` or a value that is not a finite number, or one outside
+        the limits below.
+
+    Notes
+    -----
+    The limits: ``tf`` from 1e-6 s to 1e6 s (a microsecond to about 11.6 days: far
+    outside, the coefficients, which scale like 1/tf³, overflow);
+    ``|t0| <= 1e6 × tf`` (further out, floats near ``t0`` are too coarse for
+    the times inside the move); angles and velocities small enough that θ,
+    θ̇, θ̈ stay below 1e300. Trajectories sample at most 1,000,000 steps, with
+    ``dt`` no longer than the move. The same limits hold for :func:`quintic`,
+    every segment of :func:`via_points` and :class:`PolynomialSegment`.
 
     Examples
     --------
@@ -779,14 +973,23 @@ class PiecewiseTrajectory(Trajectory):
     """
 
     def __init__(self, segments: Sequence[PolynomialSegment], mode: str | None = None):
-        segments = tuple(segments)
+        fix = "build them with cubic(..., t0=...) or use via_points()"
+        segments = tuple(_items("segments", segments, fix))
         if not segments or not all(isinstance(s, PolynomialSegment) for s in segments):
             raise InvalidInputError(
-                f"segments must be a non-empty list of PolynomialSegment, got {segments!r}; "
-                "build them with cubic(..., t0=...) or use via_points()"
+                f"segments must be a non-empty list of PolynomialSegment, got "
+                f"{_shown(segments)}; {fix}"
+            )
+        if mode is not None and not isinstance(mode, str):
+            raise InvalidInputError(
+                f"mode must be a str naming how the via velocities were chosen (or None), got "
+                f"{_shown(mode)}; e.g. mode='stop'"
             )
         for before, after in zip(segments, segments[1:], strict=False):
-            if abs(before.tf - after.t0) > 1e-9 * max(1.0, abs(before.tf)):
+            gap = abs(before.tf - after.t0)
+            tolerance = (1e-9 * min(before.duration, after.duration)
+                         + 4 * float(np.spacing(max(abs(before.tf), abs(after.t0)))))
+            if not gap <= tolerance:
                 raise InvalidInputError(
                     f"segments must be contiguous, but one ends at t = {before.tf!r} s and the "
                     f"next starts at t = {after.t0!r} s; give each segment t0 = previous tf"
@@ -875,18 +1078,21 @@ class JointTrajectory(Trajectory):
     """
 
     def __init__(self, joints: Sequence[Trajectory]):
-        joints = tuple(joints)
+        fix = "give e.g. [cubic(...), cubic(...)] or use joint_trajectory()"
+        joints = tuple(_items("joints", joints, fix))
         if not joints or not all(
             isinstance(j, Trajectory) and not isinstance(j, JointTrajectory) for j in joints
         ):
             raise InvalidInputError(
-                f"joints must be a non-empty list of single-joint trajectories, got {joints!r}; "
-                "give e.g. [cubic(...), cubic(...)] or use joint_trajectory()"
+                f"joints must be a non-empty list of single-joint trajectories, got "
+                f"{_shown(joints)}; {fix}"
             )
         first = joints[0]
         for number, joint in enumerate(joints[1:], start=2):
-            if not (math.isclose(joint.t0, first.t0, abs_tol=1e-9)
-                    and math.isclose(joint.tf, first.tf, abs_tol=1e-9)):
+            tolerance = (1e-9 * min(first.duration, joint.duration)
+                         + 4 * float(np.spacing(max(abs(first.t0), abs(first.tf)))))
+            if not (abs(joint.t0 - first.t0) <= tolerance
+                    and abs(joint.tf - first.tf) <= tolerance):
                 raise InvalidInputError(
                     f"every joint must span the same time, but joint 1 runs "
                     f"{_fmt(first.t0)}..{_fmt(first.tf)} s and joint {number} runs "
@@ -948,6 +1154,24 @@ def _via_velocities(
     velocities[0], velocities[-1] = v0, vf
     if len(angles) == 2:
         return velocities
+    with np.errstate(all="ignore"):  # an overflow shows as inf or nan, refused below
+        _interior_velocities(velocities, angles, times, mode, v0, vf)
+    bad = np.flatnonzero(~np.isfinite(velocities))
+    if bad.size:
+        i = int(bad[0])
+        raise InvalidInputError(
+            f"the velocity at via point {i} (angles[{i}] = {float(angles[i])!r} at times[{i}] = "
+            f"{float(times[i])!r} s) overflows: the angles change too much for the times between "
+            "them; give smaller angles or times further apart"
+        )
+    return velocities
+
+
+def _interior_velocities(
+    velocities: np.ndarray, angles: np.ndarray, times: np.ndarray, mode: str, v0: float,
+    vf: float,
+) -> None:
+    """Fill in the velocities at the interior knots (the ends are set)."""
     durations = np.diff(times)
     changes = np.diff(angles)
     if mode == "stop":
@@ -968,8 +1192,7 @@ def _via_velocities(
         matrix = np.diag(2 * (before_t + after_t))
         matrix[np.arange(size - 1), np.arange(1, size)] = before_t[:-1]
         matrix[np.arange(1, size), np.arange(size - 1)] = after_t[1:]
-        velocities[1:-1] = np.linalg.solve(matrix, rhs)
-    return velocities
+        velocities[1:-1] = np.linalg.solve(matrix, rhs) if np.isfinite(rhs).all() else np.nan
 
 
 def _check_times(times: Any, count: int, what: str) -> np.ndarray:
@@ -988,14 +1211,30 @@ def _check_times(times: Any, count: int, what: str) -> np.ndarray:
             f"a trajectory needs at least 2 points (a start and a goal), got {count}; "
             "add the goal angle and its time"
         )
-    steps = np.diff(times)
-    if (steps <= 0).any():
-        i = int(np.flatnonzero(steps <= 0)[0]) + 1
+    if not (times[1:] > times[:-1]).all():
+        i = int(np.flatnonzero(times[1:] <= times[:-1])[0]) + 1
         raise InvalidInputError(
             f"times must be strictly increasing, but times[{i}] = {float(times[i])!r} does not "
             f"come after times[{i - 1}] = {float(times[i - 1])!r}; list the times in order, "
             "in seconds"
         )
+    with np.errstate(over="ignore"):
+        steps = np.diff(times)
+    for i, step in enumerate(steps.tolist()):
+        what = f"times[{i + 1}] - times[{i}] = {step!r} s"
+        if step < _MIN_DURATION:
+            raise InvalidInputError(
+                f"{what} is too short: each segment must last at least {_MIN_DURATION:g} s "
+                f"(a shorter one makes the coefficients, which scale like 1/T³, overflow); "
+                "space the times further apart"
+            )
+        if step > _MAX_DURATION:
+            raise InvalidInputError(
+                f"{what} is too long: each segment may last at most {_MAX_DURATION:g} s "
+                "(about 11.6 days); give the times in seconds, closer together"
+            )
+        _check_start(f"times[{i}]", float(times[i]), step, f"times[{i + 1}] - times[{i}]",
+                     "measure the times from the start of the move (times[0] = 0)")
     return times
 
 
@@ -1003,11 +1242,16 @@ def _one_joint(
     angles: np.ndarray, times: np.ndarray, mode: str, v0: float, vf: float
 ) -> PiecewiseTrajectory:
     velocities = _via_velocities(angles, times, mode, v0, vf)
-    segments = [
-        CubicTrajectory(angles[i], angles[i + 1], times[i + 1] - times[i],
-                        velocities[i], velocities[i + 1], t0=times[i])
-        for i in range(len(angles) - 1)
-    ]
+    segments = []
+    for i in range(len(angles) - 1):
+        try:
+            segments.append(CubicTrajectory(angles[i], angles[i + 1], times[i + 1] - times[i],
+                                            velocities[i], velocities[i + 1], t0=times[i]))
+        except InvalidInputError as error:
+            raise InvalidInputError(
+                f"segment {i + 1} (times[{i}] = {float(times[i])!r} s to times[{i + 1}] = "
+                f"{float(times[i + 1])!r} s): {error}"
+            ) from None
     return PiecewiseTrajectory(segments, mode=mode)
 
 
@@ -1162,6 +1406,24 @@ class FitReport:
     """
 
     def __init__(self, degree: int, polynomial: PolynomialSegment, conditions, imposed: int):
+        fix = "build it with fit_report(theta0, thetaf, tf, degree)"
+        if not isinstance(polynomial, PolynomialSegment):
+            raise InvalidInputError(
+                f"polynomial must be a PolynomialSegment, got {_shown(polynomial)}; {fix}"
+            )
+        conditions = _items("conditions", conditions, fix)
+        if not conditions or not all(isinstance(c, ConditionCheck) for c in conditions):
+            raise InvalidInputError(
+                f"conditions must be a non-empty list of ConditionCheck, got "
+                f"{_shown(conditions)}; {fix}"
+            )
+        for name, value in (("degree", degree), ("imposed", imposed)):
+            if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)) \
+                    or value < 0:
+                raise InvalidInputError(
+                    f"{name} must be a whole number >= 0, got {_shown(value)}; {fix}"
+                )
+        degree, imposed = int(degree), int(imposed)
         self.degree = degree
         self.polynomial = polynomial
         self.coefficients = polynomial.coefficients
@@ -1200,7 +1462,7 @@ class FitReport:
 
     def __str__(self) -> str:
         lines = [
-            f"{_poly_text(self.coefficients, 'θ')}  (degree {self.degree}, "
+            f"{_poly_text(self.coefficients, 'θ', self.polynomial.duration)}  (degree {self.degree}, "
             f"fitted to the first {self._imposed} conditions)"
         ]
         lines += ["  " + line for line in _text_table([self._HEAD] + self._cells(), right=False)]
@@ -1211,7 +1473,7 @@ class FitReport:
 
     def _repr_html_(self) -> str:
         styles = ["" if c.holds else ' style="color:#b00"' for c in self.conditions]
-        title = html.escape(_poly_text(self.coefficients, "θ"))
+        title = html.escape(_poly_text(self.coefficients, "θ", self.polynomial.duration))
         table = _html_table(self._HEAD, self._cells(), styles)
         return (f"<div><p><b>{title}</b> (degree {self.degree})</p>{table}"
                 f"<p>{html.escape(self.verdict)}</p></div>")
@@ -1221,7 +1483,12 @@ class FitComparison:
     """Fit reports for several degrees, shown one after the other (see :func:`why_cubic`)."""
 
     def __init__(self, reports: Sequence[FitReport]):
-        self.reports: tuple[FitReport, ...] = tuple(reports)
+        fix = "build it with why_cubic() or from fit_report() results"
+        self.reports: tuple[FitReport, ...] = tuple(_items("reports", reports, fix))
+        if not all(isinstance(r, FitReport) for r in self.reports):
+            raise InvalidInputError(
+                f"reports must be a list of FitReport, got {_shown(self.reports)}; {fix}"
+            )
 
     def __iter__(self) -> Iterator[FitReport]:
         return iter(self.reports)
@@ -1230,7 +1497,7 @@ class FitComparison:
         return len(self.reports)
 
     def __getitem__(self, index: int) -> FitReport:
-        return self.reports[index]
+        return self.reports[_index(index, len(self.reports), "report")]
 
     @property
     def failing(self) -> dict[int, list[str]]:
@@ -1305,7 +1572,15 @@ def fit_report(
         scaled = np.linalg.solve(rows[:size], targets[:size])
     else:
         scaled = np.linalg.lstsq(rows, targets, rcond=None)[0]
-    coefficients = scaled / duration ** np.arange(size)
+    with np.errstate(all="ignore"):
+        coefficients = scaled / duration ** np.arange(size)
+    bound = _largest_value(coefficients, duration)
+    if _too_large(bound):
+        raise InvalidInputError(
+            f"fit_report(theta0={theta0!r}, thetaf={thetaf!r}, tf={duration!r}, degree={degree}, "
+            f"v0={v0!r}, vf={vf!r}) would reach values {_reach(bound)}; give smaller angles and "
+            "velocities"
+        )
     polynomial = PolynomialSegment(coefficients, duration)
     scale = 1.0 + max(abs(theta0), abs(thetaf), abs(v0) * duration, abs(vf) * duration)
     checks = []
@@ -1341,4 +1616,8 @@ def why_cubic(
     >>> why_cubic().failing
     {1: ['θ̇(0) = 0', 'θ̇(4) = 0'], 2: ['θ̇(4) = 0'], 3: []}
     """
+    fix = "give a list of degrees from 0 to 9, e.g. (1, 2, 3)"
+    degrees = _items("degrees", degrees, fix)
+    if not degrees:
+        raise InvalidInputError(f"degrees is empty; {fix}")
     return FitComparison([fit_report(theta0, thetaf, tf, d) for d in degrees])

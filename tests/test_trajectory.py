@@ -235,7 +235,7 @@ def test_quintic_derivatives_match_finite_differences(theta0, thetaf, tf, v0, vf
 @PROPERTY
 @given(durations, st.floats(0.01, 5))
 def test_sample_includes_both_ends_and_is_even(tf, dt):
-    assume(tf / dt < 5000)
+    assume(tf / dt < 5000 and dt <= tf)  # a dt longer than the move is refused (issue 12)
     s = cubic(0, 90, tf, t0=1.0).sample(dt)
     assert s.t[0] == 1.0 and s.t[-1] == 1.0 + tf
     assert len(s.t) == max(1, round(tf / dt)) + 1

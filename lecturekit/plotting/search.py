@@ -57,6 +57,7 @@ from matplotlib.markers import MarkerStyle
 from matplotlib.patches import Patch
 from matplotlib.patheffects import withStroke
 
+from lecturekit._validate import boolean, choice, integer, is_real, items, shown
 from lecturekit.errors import InvalidInputError
 
 __all__ = [
@@ -100,6 +101,99 @@ _EDGE_STYLE = {
 }
 
 
+# ---------------------------------------------------------------------- checks at the door
+def _check_axes(name: str, ax: Any, required: bool = False) -> Any:
+    """``ax`` if it is a matplotlib Axes (or None when not ``required``), else an error."""
+    from matplotlib.axes import Axes
+
+    if ax is None and not required:
+        return None
+    if not isinstance(ax, Axes):
+        default = "" if required else " (or None for a new figure)"
+        raise InvalidInputError(
+            f"{name} must be a matplotlib Axes{default}, got {shown(ax)}; "
+            "pass e.g. the ax of fig, ax = plt.subplots()"
+        )
+    return ax
+
+
+def _check_search_state(state: Any) -> Any:
+    """``state`` if it is None or a :class:`~lecturekit.search.trace.SearchState`."""
+    from lecturekit.search.trace import SearchState
+
+    if state is not None and not isinstance(state, SearchState):
+        raise InvalidInputError(
+            f"state must be a SearchState (or None), got {shown(state)}; take it from "
+            "result.trace.state_at(step) of a search run with trace=True"
+        )
+    return state
+
+
+def _check_replan_state(state: Any, grid: Any = None) -> Any:
+    """``state`` if it is a ReplanState (of a planner on ``grid``'s shape), else an error."""
+    from lecturekit.search.replan import ReplanState
+
+    if not isinstance(state, ReplanState):
+        raise InvalidInputError(
+            f"state must be a ReplanState, got {shown(state)}; take it from "
+            "planner.trace.state_at(step) or planner.state() of a DStar or DStarLite planner"
+        )
+    if grid is not None and state.shape != grid.shape:
+        where = "a Graph" if state.shape is None else f"a {state.shape[0]}x{state.shape[1]} grid"
+        raise InvalidInputError(
+            f"state comes from a planner on {where}, but this drawing is of a "
+            f"{grid.shape[0]}x{grid.shape[1]} grid; draw the grid the planner searched"
+        )
+    return state
+
+
+def _node_list(name: str, nodes: Any) -> list:
+    """``nodes`` (None: none) as a list of hashable nodes, else an error."""
+    if nodes is None:
+        return []
+    nodes = items(name, nodes, "give a list of nodes, e.g. result.path")
+    for n in nodes:
+        try:
+            hash(n)
+        except TypeError:
+            raise InvalidInputError(
+                f"{name} holds {shown(n)}, which cannot be a node (it is unhashable); give node "
+                "names or (row, col) tuples"
+            ) from None
+    return nodes
+
+
+def _graph_path(graph: Any, path: Any) -> list:
+    """``path`` checked as nodes of ``graph``."""
+    return [graph.require_node(n, "path node") for n in _node_list("path", path)]
+
+
+def _cells(grid: Any, name: str, cells: Any) -> list:
+    """``cells`` checked as (row, col) cells of ``grid`` (free or not)."""
+    return [grid.require_cell(c, f"{name}: cell") for c in _node_list(name, cells)]
+
+
+def _state_cells(grid: Any, name: str, cells: Any) -> None:
+    """Refuse a state whose cells are not cells of ``grid`` (a state of another search)."""
+    cells = list(cells)
+    if not cells:
+        return
+    try:  # the usual case, all at once: (row, col) pairs of ints on the grid
+        arr = np.array(cells)
+        ok = (arr.ndim == 2 and arr.shape[1] == 2 and arr.dtype.kind in "iu"
+              and bool((arr >= 0).all()) and bool((arr < np.array(grid.shape)).all()))
+    except (TypeError, ValueError, OverflowError):
+        ok = False
+    if not ok:
+        for c in cells:
+            if not grid.in_bounds(c):
+                rows, cols = grid.shape
+                raise InvalidInputError(
+                    f"the state's {name} holds {shown(c)}, which is not a cell of this "
+                    f"{rows}x{cols} grid; draw the state of a search on this grid"
+                )
+
+
 # ---------------------------------------------------------------------- status
 def node_status(state, node, path: Iterable = ()) -> str:
     """The status of ``node`` in a replayed search state (see the module table).
@@ -118,7 +212,9 @@ def node_status(state, node, path: Iterable = ()) -> str:
 
 def statuses_for(nodes: Iterable, state, path: Iterable = ()) -> dict:
     """:func:`node_status` for many nodes at once: ``{node: status}``."""
-    nodes = list(nodes)
+    nodes = _node_list("nodes", nodes)
+    state = _check_search_state(state)
+    path = _node_list("path", path)
     out = dict.fromkeys(nodes, "unvisited")
     if state is not None:
         for n in state.closed:
@@ -171,8 +267,11 @@ def graph_layout(graph, seed: int = 1) -> dict:
     """Drawing positions: the graph's own, else a seeded networkx spring layout.
 
     Nodes without a position are placed by the spring layout with the known
-    ones held fixed, so the picture is the same on every run.
+    ones held fixed, so the picture is the same on every run.  ``seed`` is a
+    whole number from 0 to 2**32 - 1.
     """
+    _check_graph("graph_layout", graph)
+    seed = integer("seed", seed, "give a whole number, e.g. 1", minimum=0, maximum=2**32 - 1)
     pos = {n: tuple(map(float, p)) for n, p in graph.positions.items() if n in graph}
     missing = [n for n in graph.nodes if n not in pos]
     if missing:
@@ -183,6 +282,17 @@ def graph_layout(graph, seed: int = 1) -> dict:
         for n in missing:
             pos[n] = (float(sp[n][0]), float(sp[n][1]))
     return pos
+
+
+def _check_graph(what: str, graph: Any) -> Any:
+    from lecturekit.graphs import Graph
+
+    if not isinstance(graph, Graph):
+        raise InvalidInputError(
+            f"{what} draws a lecturekit Graph, got {type(graph).__name__}; "
+            "for a GridMap use draw_grid"
+        )
+    return graph
 
 
 @dataclass
@@ -219,7 +329,8 @@ class GraphArtists:
         Only artists whose status changed are touched.  The result depends on
         ``state`` and ``path`` alone, never on what was drawn before.
         """
-        path = list(path or ())
+        state = _check_search_state(state)
+        path = _graph_path(self.graph, path)
         new = statuses_for(self.graph.nodes, state, path)
         for n, s in new.items():
             if self.status.get(n) != s:
@@ -279,13 +390,13 @@ def draw_graph(graph, ax=None, state=None, path=None, show_h: bool = True,
         ``.nodes`` maps each node to its marker; ``.update(state, path)``
         restyles in place.
     """
-    from lecturekit.graphs import Graph
-
-    if not isinstance(graph, Graph):
-        raise InvalidInputError(
-            f"draw_graph draws a lecturekit Graph, got {type(graph).__name__}; "
-            "for a GridMap use draw_grid"
-        )
+    _check_graph("draw_graph", graph)
+    ax = _check_axes("ax", ax)
+    state = _check_search_state(state)
+    path = _graph_path(graph, path)
+    show_h = boolean("show_h", show_h)
+    show_g = boolean("show_g", show_g)
+    legend = boolean("legend", legend)
     if ax is None:
         import matplotlib.pyplot as plt
 
@@ -347,6 +458,14 @@ def grid_rgba(grid, state=None, path: Iterable = ()) -> np.ndarray:
     >>> grid_rgba(GridMap.from_text("S#G")).shape
     (1, 3, 4)
     """
+    _check_grid("grid_rgba", grid)
+    state = _check_search_state(state)
+    path = _cells(grid, "path", path)
+    if state is not None:
+        _state_cells(grid, "closed", state.closed)
+        _state_cells(grid, "open", [e.node for e in state.open])
+        if state.current is not None:
+            _state_cells(grid, "current", [state.current])
     occ = np.asarray(grid.occupancy)
     codes = np.zeros(occ.shape, dtype=np.uint8)  # 0 free/unvisited
     order = ("unvisited", "closed", "open", "current", "path", "wall")
@@ -360,7 +479,6 @@ def grid_rgba(grid, state=None, path: Iterable = ()) -> np.ndarray:
             codes[r, c] = idx["open"]
         if state.current is not None:
             codes[state.current] = idx["current"]
-    path = list(path or ())
     if path:
         r, c = np.array(path).T
         codes[r, c] = idx["path"]
@@ -402,7 +520,10 @@ class GridArtists:
     def update(self, state=None, numbers=None, path: Iterable = (), start=None,
                goal=None) -> dict:
         """Recolour for ``state``, write ``numbers``, draw ``path``; return the status dict."""
-        path = list(path or ())
+        path = _cells(self.grid, "path", path)
+        numbers = _grid_numbers(self.grid, numbers)
+        start = None if start is None else self.grid.require_cell(start, "start")
+        goal = None if goal is None else self.grid.require_cell(goal, "goal")
         self.image.set_data(grid_rgba(self.grid, state, path))
         if path:
             self.path_line.set_data([c for _, c in path], [r for r, _ in path])
@@ -418,11 +539,11 @@ class GridArtists:
                 t.set_position((cell[1], cell[0]))
                 t.set_visible(True)
         if self.numbers:
-            arr = None if numbers is None else np.asarray(numbers)
+            arr = numbers
             for (r, c), t in self.numbers.items():
                 txt = ""
                 if arr is not None:
-                    v = arr[r, c]
+                    v = float(arr[r, c])
                     if math.isfinite(v) and v != 0:
                         txt = _fmt(v)
                 if t.get_text() != txt:
@@ -439,9 +560,39 @@ class GridArtists:
 
     def cell_status(self, cell) -> str:
         """``"wall"``, ``"unvisited"``, ``"open"``, ``"closed"``, ``"current"`` or ``"path"``."""
+        cell = self.grid.require_cell(cell, "cell")
         if self.grid.occupancy[cell[0], cell[1]]:
             return "wall"
         return self.status.get(tuple(cell), "unvisited")
+
+
+def _check_grid(what: str, grid: Any) -> Any:
+    from lecturekit.grids import GridMap
+
+    if not isinstance(grid, GridMap):
+        raise InvalidInputError(
+            f"{what} draws a lecturekit GridMap, got {type(grid).__name__}; "
+            "for a Graph use draw_graph"
+        )
+    return grid
+
+
+def _grid_numbers(grid: Any, numbers: Any) -> Any:
+    """``numbers`` (None or an array of numbers shaped like the grid) as a float array."""
+    if numbers is None:
+        return None
+    try:
+        arr = np.asarray(numbers)
+    except (TypeError, ValueError, OverflowError):
+        arr = None
+    if arr is None or arr.dtype.kind not in "iuf" or arr.shape != tuple(grid.shape):
+        numeric = arr is not None and arr.dtype.kind in "iuf"
+        got = f"shape {arr.shape}" if numeric else shown(numbers)
+        raise InvalidInputError(
+            f"numbers must be an array of numbers shaped like the grid, {tuple(grid.shape)}, "
+            f"got {got}; e.g. wavefront(grid, start, goal).numbers"
+        )
+    return arr.astype(float)
 
 
 def draw_grid(grid, ax=None, state=None, numbers=None, path=None, *, start=None, goal=None,
@@ -480,20 +631,20 @@ def draw_grid(grid, ax=None, state=None, numbers=None, path=None, *, start=None,
     >>> art.numbers[(0, 0)].get_text(), art.cell_status((0, 2)), art.cell_status((1, 1))
     ('6', 'wall', 'path')
     """
-    from lecturekit.grids import GridMap
-
-    if not isinstance(grid, GridMap):
-        raise InvalidInputError(
-            f"draw_grid draws a lecturekit GridMap, got {type(grid).__name__}; "
-            "for a Graph use draw_graph"
-        )
+    _check_grid("draw_grid", grid)
+    ax = _check_axes("ax", ax)
+    state = _check_search_state(state)
+    numbers = _grid_numbers(grid, numbers)
+    path = _cells(grid, "path", path)
+    start = grid.start if start is None else grid.require_cell(start, "start")
+    goal = grid.goal if goal is None else grid.require_cell(goal, "goal")
+    legend = boolean("legend", legend)
+    grid_rgba(grid, state, path)  # checks the state's cells before anything is drawn
     if ax is None:
         import matplotlib.pyplot as plt
 
         _, ax = plt.subplots(figsize=(4.5, 4.5))
     rows, cols = grid.shape
-    start = grid.start if start is None else start
-    goal = grid.goal if goal is None else goal
     image = ax.imshow(grid_rgba(grid), interpolation="nearest", origin="upper",
                       extent=(-0.5, cols - 0.5, rows - 0.5, -0.5))
     fig = ax.figure
@@ -554,18 +705,44 @@ def status_legend(ax, kind: str = "graph", statuses: Iterable[str] | None = None
     statuses : list of str, optional
         Which to show (default: all of :data:`STATUSES`, plus ``"wall"`` for a grid).
 
+    loc : str
+        A matplotlib legend location, e.g. ``"upper center"`` (below the axes) or ``"best"``.
+    ncol : int, optional
+        Columns, 1 to 20 (default: up to 3).
+    fontsize : float or str
+        Points (> 0, at most 100) or a size name such as ``"small"``.
+    labels : dict, optional
+        Status -> the text to show instead of the default.
+
     Returns
     -------
     matplotlib.legend.Legend
     """
-    if kind not in ("graph", "grid"):
-        raise InvalidInputError(f"kind must be 'graph' or 'grid', got {kind!r}")
-    names = list(statuses) if statuses is not None else (
-        list(STATUSES) + (["wall"] if kind == "grid" else []))
+    ax = _check_axes("ax", ax, required=True)
+    kind = choice("kind", kind, ("graph", "grid"))
+    if statuses is None:
+        names = list(STATUSES) + (["wall"] if kind == "grid" else [])
+    else:
+        fix = f"give a list of statuses, e.g. {list(STATUSES[:3])}"
+        names = items("statuses", statuses, fix)
+        if not names:
+            raise InvalidInputError(f"statuses is empty; {fix} (or None for all)")
+    allowed = list(STATUSES) + (["wall"] if kind == "grid" else [])
+    for s in names:
+        if not isinstance(s, str) or s not in allowed:
+            raise InvalidInputError(f"unknown status {shown(s)}; use one of {', '.join(allowed)}")
+    loc = choice("loc", loc, _LEGEND_LOCS)
+    if ncol is not None:
+        ncol = integer("ncol", ncol, "give the number of columns, e.g. 3", minimum=1, maximum=20)
+    fontsize = _font_size(fontsize)
+    if labels is not None and (not isinstance(labels, Mapping) or not all(
+            isinstance(k, str) and isinstance(v, str) for k, v in labels.items())):
+        raise InvalidInputError(
+            f"labels must be a dict from status to text, got {shown(labels)}; "
+            "e.g. {'open': 'frontier'}"
+        )
     handles = []
     for s in names:
-        if s not in STATUS_STYLE and s != "wall":
-            raise InvalidInputError(f"unknown status {s!r}; use one of {', '.join(STATUSES)}, wall")
         text = (labels or {}).get(s) or (STATUS_STYLE[s]["label"] if s in STATUS_STYLE else "wall")
         if kind == "graph":
             st = STATUS_STYLE[s]
@@ -587,6 +764,23 @@ def status_legend(ax, kind: str = "graph", statuses: Iterable[str] | None = None
                      frameon=False, handletextpad=0.4, columnspacing=1.0)
 
 
+_LEGEND_LOCS = ("best", "upper right", "upper left", "lower left", "lower right", "right",
+                "center left", "center right", "lower center", "upper center", "center")
+
+
+def _font_size(size: Any) -> Any:
+    from matplotlib.font_manager import font_scalings
+
+    if isinstance(size, str):
+        return choice("fontsize", size, tuple(k for k in font_scalings if k is not None))
+    if not is_real(size) or not 0 < size <= 100:
+        raise InvalidInputError(
+            f"fontsize must be a number of points above 0 and at most 100, or a size name such "
+            f"as 'small', got {shown(size)}; e.g. fontsize=7"
+        )
+    return float(size)
+
+
 # ---------------------------------------------------------------------- replanning (D*, D* Lite)
 #: Cell colours of a replanning drawing.
 REPLAN_COLORS: dict[str, str] = {
@@ -602,6 +796,7 @@ def replan_flags(state) -> dict:
     D* Lite: underconsistent (g < rhs: the cost went up) is drawn like RAISE,
     overconsistent (g > rhs) like LOWER.
     """
+    state = _check_replan_state(state)
     out = {}
     if hasattr(state, "k_min"):  # D*
         for n, k, h in state.open:
@@ -616,6 +811,7 @@ def replan_flags(state) -> dict:
 
 def replan_values(state) -> tuple[str, str, dict, dict]:
     """The two per-cell values a replanner keeps: ``("h", "k", h, k)`` or ``("g", "rhs", g, rhs)``."""
+    state = _check_replan_state(state)
     if hasattr(state, "k_min"):
         return "h", "k", state.h, state.k
     return "g", "rhs", state.g, state.rhs
@@ -641,6 +837,11 @@ class ReplanArtists:
 
     def update(self, state, true_grid=None, trail=(), show_values: bool = False) -> dict:
         """Recolour for a :class:`~lecturekit.search.dstar.ReplanState`; return cell -> status."""
+        state = _check_replan_state(state, self.grid)
+        true_grid = _true_grid(self.grid, true_grid)
+        trail = _cells(self.grid, "trail", trail)
+        show_values = boolean("show_values", show_values)
+        _replan_cells(self.grid, state)
         rows, cols = self.grid.shape
         order = ("free", "touched", "open", "current", "path", "unknown", "wall")
         idx = {n: i for i, n in enumerate(order)}
@@ -672,7 +873,6 @@ class ReplanArtists:
         # lines and markers
         path = list(state.path)
         self.path_line.set_data([c for _, c in path], [r for r, _ in path])
-        trail = list(trail)
         self.trail_line.set_data([c for _, c in trail], [r for r, _ in trail])
         self.robot.set_data([state.robot[1]], [state.robot[0]])
         self.goal.set_position((state.goal[1], state.goal[0]))
@@ -700,6 +900,32 @@ class ReplanArtists:
         return status
 
 
+def _true_grid(grid: Any, true_grid: Any) -> Any:
+    """``true_grid``: None or a GridMap of ``grid``'s shape."""
+    from lecturekit.grids import GridMap
+
+    if true_grid is None:
+        return None
+    if not isinstance(true_grid, GridMap) or true_grid.shape != grid.shape:
+        got = (f"a {true_grid.shape[0]}x{true_grid.shape[1]} GridMap"
+               if isinstance(true_grid, GridMap) else shown(true_grid))
+        raise InvalidInputError(
+            f"true_grid must be a GridMap of the drawing's shape, {grid.shape[0]}x{grid.shape[1]}, "
+            f"got {got}; give the world as it really is (or None)"
+        )
+    return true_grid
+
+
+def _replan_cells(grid: Any, state: Any) -> None:
+    """Refuse a replanning state whose cells are not cells of ``grid``."""
+    for name, cells in (("robot", [state.robot]), ("goal", [state.goal]),
+                        ("touched", state.touched), ("path", state.path),
+                        ("open", [e[0] for e in state.open]), ("obstacles", state.obstacles)):
+        _state_cells(grid, name, cells)
+    if state.current is not None:
+        _state_cells(grid, "current", [state.current])
+
+
 def draw_replan(grid, ax=None, state=None, *, true_grid=None, trail=(), show_values=False,
                 legend: bool = True, algorithm: str = "dstar") -> ReplanArtists:
     """Draw a D* / D* Lite state on its grid.
@@ -725,7 +951,7 @@ def draw_replan(grid, ax=None, state=None, *, true_grid=None, trail=(), show_val
     trail : list of cells
         Where the robot has been.
     algorithm : {"dstar", "dstar_lite"}
-        Only changes the legend's words.
+        Only changes the legend's words (``"dstarlite"`` is taken for ``"dstar_lite"``).
 
     Returns
     -------
@@ -735,7 +961,16 @@ def draw_replan(grid, ax=None, state=None, *, true_grid=None, trail=(), show_val
 
     if not isinstance(grid, GridMap):
         raise InvalidInputError(
-            f"draw_replan draws a replanner on a GridMap, got {type(grid).__name__}")
+            f"draw_replan draws a replanner on a GridMap, got {type(grid).__name__}; "
+            "give the GridMap the planner searched")
+    ax = _check_axes("ax", ax)
+    algorithm = choice("algorithm", algorithm, ("dstar", "dstar_lite", "dstarlite"))
+    legend = boolean("legend", legend)
+    if state is not None:
+        _replan_cells(grid, _check_replan_state(state, grid))
+    _true_grid(grid, true_grid)
+    _cells(grid, "trail", trail)
+    boolean("show_values", show_values)
     if ax is None:
         import matplotlib.pyplot as plt
 

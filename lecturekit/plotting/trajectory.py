@@ -22,9 +22,11 @@ import numpy as np
 from matplotlib.animation import FuncAnimation
 from matplotlib.figure import Figure
 
+from lecturekit._validate import boolean, finite, finite_array, integer, items, positive, shown
 from lecturekit.arm import TwoLinkArm
 from lecturekit.errors import InvalidInputError
-from lecturekit.trajectory import Trajectory, _finite, _finite_array, _positive
+from lecturekit.plotting.search import _check_axes
+from lecturekit.trajectory import Trajectory
 
 __all__ = [
     "plot_trajectory",
@@ -41,6 +43,11 @@ TRAJECTORY_LABELS = (
     r"$\dot{\theta}$ (deg/s)",
     r"$\ddot{\theta}$ (deg/s²)",
 )
+
+#: Limits of :func:`arm_animation_html` (the HTML is committed with the notebook).
+_FPS = (0.1, 100.0)
+_DPI = (10.0, 300.0)
+_FIGSIZE = (1.0, 20.0)
 
 
 def _new_axes(count: int, figsize: tuple[float, float]) -> list:
@@ -71,13 +78,7 @@ class TrajectoryArtists:
 
         Returns the cursor lines.
         """
-        t = _finite("t", t, "give the cursor time in seconds")
-        low, high = self._t_range
-        if not low - 1e-9 <= t <= high + 1e-9:
-            raise InvalidInputError(
-                f"cursor t = {t!r} s is outside the trajectory's time range "
-                f"[{low:g}, {high:g}] s; give a time between t0 and tf"
-            )
+        t = _cursor_time(t, *self._t_range)
         if not self.cursor:
             self.cursor = tuple(
                 ax.axvline(t, color="0.3", linestyle=":", linewidth=1) for ax in self.axes
@@ -85,6 +86,18 @@ class TrajectoryArtists:
         for line in self.cursor:
             line.set_xdata([t, t])
         return self.cursor
+
+
+def _cursor_time(t: Any, low: float, high: float) -> float:
+    """``t`` checked as a time within [low, high] (up to rounding)."""
+    t = finite("t", t, "give the cursor time in seconds")
+    tolerance = 1e-9 * (high - low) + 4 * float(np.spacing(max(abs(low), abs(high))))
+    if not low - tolerance <= t <= high + tolerance:
+        raise InvalidInputError(
+            f"cursor t = {t!r} s is outside the trajectory's time range "
+            f"[{low:g}, {high:g}] s; give a time between t0 and tf"
+        )
+    return t
 
 
 def plot_trajectory(
@@ -131,16 +144,25 @@ def plot_trajectory(
     """
     if not isinstance(traj, Trajectory):
         raise InvalidInputError(
-            f"traj must be a lecturekit trajectory, got {traj!r}; "
+            f"traj must be a lecturekit trajectory, got {shown(traj)}; "
             "build one with cubic(), quintic(), via_points() or joint_trajectory()"
         )
     if dt is None:
         dt = traj.duration / 200
-    sample = traj.sample(_positive("dt", dt, "seconds", "give the plotting step in seconds"))
+    via = boolean("via", via)
+    if cursor is not None:
+        cursor = finite("cursor", cursor, "give the cursor time in seconds (or None)")
+    sample = traj.sample(dt)  # checks dt
     columns = 1 if sample.theta.ndim == 1 else sample.theta.shape[1]
     if labels is None:
         labels = [None] if columns == 1 else [f"θ{j + 1}" for j in range(columns)]
-    labels = list(labels)
+    else:
+        labels = items("labels", labels, "give one label (a str) per joint, e.g. ['θ1', 'θ2']")
+        if not all(isinstance(label, str) for label in labels):
+            raise InvalidInputError(
+                f"labels must be strings, got {shown(labels)}; give one label per joint, "
+                "e.g. ['θ1', 'θ2']"
+            )
     if len(labels) != columns:
         raise InvalidInputError(
             f"labels has {len(labels)} entries but the trajectory has {columns} joints; "
@@ -148,12 +170,15 @@ def plot_trajectory(
         )
     if axes is None:
         axes = _new_axes(3, (6.0, 6.5))
-    axes = tuple(axes)
+    fix = "pass plt.subplots(3, 1)[1] or leave axes out"
+    axes = tuple(items("axes", axes, fix))
     if len(axes) != 3:
         raise InvalidInputError(
-            f"axes must be 3 matplotlib Axes (θ, θ̇, θ̈), got {len(axes)}; "
-            "pass plt.subplots(3, 1)[1] or leave axes out"
+            f"axes must be 3 matplotlib Axes (θ, θ̇, θ̈), got {len(axes)}; {fix}"
         )
+    axes = tuple(_check_axes(f"axes[{i}]", ax, required=True) for i, ax in enumerate(axes))
+    if cursor is not None:
+        _cursor_time(cursor, traj.t0, traj.tf)
     series = (sample.theta, sample.theta_dot, sample.theta_ddot)
     lines, markers = [], []
     knots = traj.knots
@@ -193,8 +218,10 @@ def _path_points(arm: TwoLinkArm, path: Any) -> np.ndarray:
     """End-effector points from an (m, 2) array or a two-joint trajectory."""
     is_pair = isinstance(path, (list, tuple)) and all(isinstance(p, Trajectory) for p in path)
     if isinstance(path, Trajectory) or (is_pair and path):
-        return arm.end_effector_path(path)
-    xy = _finite_array("path", path, "give (x, y) end-effector points")
+        traj = arm._two_joints(path)
+        # 0.05 s steps, or 20 steps for a move shorter than a second
+        return arm.end_effector_path(traj, dt=min(0.05, traj.duration / 20))
+    xy = finite_array("path", path, "give (x, y) end-effector points")
     if xy.ndim != 2 or xy.shape[1] != 2:
         raise InvalidInputError(
             f"path must be an (m, 2) array of end-effector points, got shape {xy.shape}; "
@@ -217,9 +244,39 @@ class ArmArtists:
 
     def set_pose(self, theta1: float, theta2: float) -> Any:
         """Redraw the links at new joint angles (degrees); returns the links line."""
-        joints = self.arm.joints(theta1, theta2)
+        joints = self.arm.joints(finite("theta1", theta1, "give one joint angle in degrees"),
+                                 finite("theta2", theta2, "give one joint angle in degrees"))
         self.links.set_data(joints[:, 0], joints[:, 1])
         return self.links
+
+
+def _named_points(points: Any) -> dict:
+    """``points`` (None: none) checked as a mapping of label to an (x, y) pair of numbers."""
+    if points is None:
+        return {}
+    fix = "give e.g. {'P1': (1.5, 0.5), 'P2': (-0.5, 1.5)}"
+    if not isinstance(points, Mapping):
+        raise InvalidInputError(f"points must be a dict of label to (x, y), got {shown(points)}; {fix}")
+    out = {}
+    for label, xy in points.items():
+        if not isinstance(label, str):
+            raise InvalidInputError(f"points has the label {shown(label)}, not a str; {fix}")
+        pair = finite_array(f"points[{label!r}]", xy, fix)
+        if pair.shape != (2,):
+            raise InvalidInputError(
+                f"points[{label!r}] must be one (x, y) pair, got {shown(xy)}; {fix}"
+            )
+        out[label] = (float(pair[0]), float(pair[1]))
+    return out
+
+
+def _bounded(name: str, value: Any, limits: tuple[float, float], unit: str, fix: str) -> float:
+    number = finite(name, value, fix)
+    if not limits[0] <= number <= limits[1]:
+        raise InvalidInputError(
+            f"{name} must be from {limits[0]:g} to {limits[1]:g} {unit}, got {number!r}; {fix}"
+        )
+    return number
 
 
 def plot_arm(
@@ -261,6 +318,12 @@ def plot_arm(
     [[0.0, 0.0], [0.707, 0.707], [0.707, 1.707]]
     """
     _check_arm(arm)
+    theta1 = finite("theta1", theta1, "give one joint angle in degrees")
+    theta2 = finite("theta2", theta2, "give one joint angle in degrees")
+    ax = _check_axes("ax", ax)
+    xy = None if path is None else _path_points(arm, path)
+    points = _named_points(points)
+    reach = boolean("reach", reach)
     if ax is None:
         ax = _new_axes(1, (4.5, 4.5))[0]
     inner, outer = arm.reach
@@ -272,12 +335,11 @@ def plot_arm(
                               linewidth=0.8, linestyle="--", label="_reach")
             rings.append(ring)
     path_line = None
-    if path is not None:
-        xy = _path_points(arm, path)
+    if xy is not None:
         (path_line,) = ax.plot(xy[:, 0], xy[:, 1], color="tab:orange", linestyle="--",
                                linewidth=1.2, label="end-effector path")
     marks = []
-    for label, (px, py) in (points or {}).items():
+    for label, (px, py) in points.items():
         (mark,) = ax.plot([px], [py], "s", color="tab:green", markersize=5, label="_point")
         marks.append(mark)
         marks.append(ax.annotate(label, (px, py), textcoords="offset points", xytext=(5, 5)))
@@ -317,11 +379,12 @@ def arm_animation_html(
     traj : two-joint trajectory
         E.g. from :meth:`TwoLinkArm.plan_via`.
     fps : float
-        Frames per second when playing.
+        Frames per second when playing, 0.1 to 100.
     frames : int
         Number of frames, 2 to 200, evenly spaced from ``t0`` to ``tf``.
     dpi, figsize :
-        Size of each frame.
+        Size of each frame: dpi from 10 to 300, figsize a (width, height) pair
+        of 1 to 20 inches each.
     points : mapping of label to (x, y), optional
         Points to mark (P1, P3, P2, ...).
 
@@ -340,14 +403,24 @@ def arm_animation_html(
     """
     _check_arm(arm)
     traj = arm._two_joints(traj)
-    fps = _positive("fps", fps, "frames per second", "give e.g. fps=10")
-    dpi = _positive("dpi", dpi, "dots per inch", "give e.g. dpi=60")
+    fps = positive("fps", fps, "frames per second", "give e.g. fps=10")
+    fps = _bounded("fps", fps, _FPS, "frames per second", "give e.g. fps=10")
+    dpi = _bounded("dpi", dpi, _DPI, "dots per inch", "give e.g. dpi=60")
     whole = isinstance(frames, (int, np.integer)) and not isinstance(frames, bool)
     if not whole or not 2 <= frames <= 200:
         raise InvalidInputError(
-            f"frames must be a whole number from 2 to 200, got {frames!r}; "
+            f"frames must be a whole number from 2 to 200, got {shown(frames)}; "
             "about 30 keeps the notebook small"
         )
+    frames = integer("frames", frames, "about 30 keeps the notebook small")
+    size = finite_array("figsize", figsize, "give (width, height) in inches, e.g. (3.2, 3.2)")
+    if size.shape != (2,) or not ((size >= _FIGSIZE[0]) & (size <= _FIGSIZE[1])).all():
+        raise InvalidInputError(
+            f"figsize must be a (width, height) pair of {_FIGSIZE[0]:g} to {_FIGSIZE[1]:g} inches, "
+            f"got {shown(figsize)}; give e.g. (3.2, 3.2)"
+        )
+    figsize = (float(size[0]), float(size[1]))
+    points = _named_points(points)
     times = np.linspace(traj.t0, traj.tf, int(frames))
     angles = traj.position(times)
     figure = Figure(figsize=figsize, dpi=dpi)
