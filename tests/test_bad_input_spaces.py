@@ -360,10 +360,10 @@ CASES = [
     (lambda: DijkstraTable(bfs(af(), "A", "F", trace=True), ["A"]), IE, "needs the result of dijkstra"),
     (lambda: DijkstraTable(res(), "AB"), IE, "columns must be a list, got 'AB'"),
     (lambda: DijkstraTable(res(), ["Z"]), NF, "column 'Z' is not a node"),
-    (lambda: tbl()._repr_html_(upto="x"), IE, "upto must be a whole number, got 'x'"),
-    (lambda: tbl()._repr_html_(upto=-1), IE, "upto must be >= 0, got -1"),
-    (lambda: tbl()._repr_html_(highlight="A"), IE, "highlight must be a list, got 'A'"),
-    (lambda: tbl()._repr_html_(highlight=[[0, "A"]]), IE, "highlight must hold (row index, node) pairs"),
+    (lambda: tbl().to_html(upto="x"), IE, "upto must be a whole number, got 'x'"),
+    (lambda: tbl().to_html(upto=-1), IE, "upto must be >= 0, got -1"),
+    (lambda: tbl().to_html(highlight="A"), IE, "highlight must be a list, got 'A'"),
+    (lambda: tbl().to_html(highlight=[[0, "A"]]), IE, "highlight must hold (row index, node) pairs"),
     (lambda: tbl().cell_text(None, "A"), IE, "row must be one of table.rows"),
     (lambda: tbl().cell_text(tbl().rows[0], "Z"), NF, "node 'Z' is not a column of this table"),
     # ---------------------------------------------------------------- examples
@@ -524,7 +524,7 @@ EXAMPLES = {
     "Trace.describe": (lambda ev, closed: tr().describe(ev, closed), [ev0(), frozenset()]),
     "DijkstraTable": (DijkstraTable, [res(), ["A", "B"]]),
     "DijkstraTable.cell_text": (lambda r, n: tbl().cell_text(r, n), [tbl().rows[0], "A"]),
-    "DijkstraTable._repr_html_": (lambda u, hl: tbl()._repr_html_(u, hl), [2, {(0, "A")}]),
+    "DijkstraTable._repr_html_": (lambda u, hl: tbl().to_html(u, hl), [2, {(0, "A")}]),
     "examples.astar_sg": (examples.astar_sg, [False]),
     "examples.dstar_grid": (examples.dstar_grid, [8]),
 }

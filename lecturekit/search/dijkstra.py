@@ -17,6 +17,7 @@ import html
 import math
 from dataclasses import dataclass, field
 
+from lecturekit._format import number
 from lecturekit._validate import integer, items, shown
 from lecturekit.errors import InvalidInputError, NodeNotFoundError
 from lecturekit.search.bestfirst import best_first
@@ -77,7 +78,7 @@ class DijkstraTable:
                 "use dijkstra_table(graph, start, goal) to make the table"
             )
         columns = items("columns", columns, "pass the nodes to show, e.g. graph.nodes")
-        space = result._space
+        space = result.space
         columns = [space.require_node(n, "column") for n in columns]
         self.result = result
         self.columns = columns
@@ -128,12 +129,6 @@ class DijkstraTable:
         return steps
 
     # ------------------------------------------------------------------ display
-    @staticmethod
-    def _fmt(x: float) -> str:
-        if x == math.inf:
-            return "∞"
-        return f"{x:g}"
-
     def cell_text(self, row: TableRow, node) -> str:
         """How ``node``'s value is written in ``row``: ``(x)`` finished, ``[x]`` boxed."""
         if not isinstance(row, TableRow):
@@ -150,7 +145,7 @@ class DijkstraTable:
         return self._cell(row, node)
 
     def _cell(self, row: TableRow, node) -> str:
-        v = self._fmt(row.values[node])
+        v = number(row.values[node])
         if node in row.final:
             return f"({v})"
         if node == row.boxed:
@@ -158,7 +153,7 @@ class DijkstraTable:
         return v
 
     def __str__(self) -> str:
-        label = self.result._space.node_label
+        label = self.result.space.node_label
         width = max(5, *(len(self._cell(r, n)) + 1 for r in self.rows for n in self.columns))
         head = " " * 8 + "".join(label(n).rjust(width) for n in self.columns)
         lines = [head]
@@ -170,18 +165,23 @@ class DijkstraTable:
         lines.append("boxed order: " + ", ".join(map(label, self.boxed_order)))
         if self.result.found:
             back = " ← ".join(
-                f"{label(n)} ({self._fmt(v)}, row {label(r)})" if r is not None else label(n)
+                f"{label(n)} ({number(v)}, row {label(r)})" if r is not None else label(n)
                 for n, r, v in self.backtrack
             )
             lines.append("back-track: " + back)
-            lines.append(f"path {'-'.join(map(label, self.path))}, length {self._fmt(self.cost)}")
+            lines.append(f"path {'-'.join(map(label, self.path))}, length {number(self.cost)}")
         elif self.result.goal is not None:
             lines.append(f"{label(self.result.goal)} cannot be reached: its value stays ∞")
         return "\n".join(lines)
 
+    _fmt = staticmethod(number)  # the name before 0.2 (widgets read it); kept for one release
+
     def _repr_html_(self, upto: int | None = None, highlight: set | None = None) -> str:
+        return self.to_html(upto, highlight)  # (the keywords: the form before 0.2)
+
+    def to_html(self, upto: int | None = None, highlight: set | None = None) -> str:
         """The table as HTML; ``upto`` rows only, ``highlight`` = cells ``(row_index, node)``."""
-        label = self.result._space.node_label
+        label = self.result.space.node_label
         if upto is not None:
             upto = integer("upto", upto, f"pass how many rows to show, 0 to {len(self.rows)}",
                            minimum=0)
@@ -208,7 +208,7 @@ class DijkstraTable:
             tds = []
             for n in self.columns:
                 style = "padding:2px 8px;"
-                text = self._fmt(r.values[n])
+                text = number(r.values[n])
                 cls = []
                 if n in r.final:
                     style += "background:#e6e6e6;color:#555;"
@@ -237,7 +237,7 @@ class DijkstraTable:
         if upto is None or upto >= len(self.rows):
             if self.result.found:
                 out.append(f"<p>path {esc('-'.join(map(label, self.path)))}, "
-                           f"length {self._fmt(self.cost)}</p>")
+                           f"length {number(self.cost)}</p>")
         return "".join(out)
 
     def __repr__(self) -> str:

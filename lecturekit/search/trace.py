@@ -75,6 +75,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, NamedTuple
 
+from lecturekit._format import number as num
 from lecturekit._validate import function, integer, shown
 from lecturekit.errors import InvalidInputError
 from lecturekit.search.algorithms import Algorithm
@@ -466,13 +467,6 @@ class Trace(Recorder):
             yield self.state_at(k)
 
     # ---------------------------------------------------------------- words
-    def _num(self, x) -> str:
-        if x is None:
-            return "?"
-        if x == INF:
-            return "∞"
-        return f"{x:g}" if float(x).is_integer() else f"{x:.3g}"
-
     def describe(self, ev: Event, closed=frozenset()) -> str:
         """One event in words, as the lecture would say it.
 
@@ -488,7 +482,7 @@ class Trace(Recorder):
             raise InvalidInputError(
                 f"closed must be a set of nodes, got {shown(closed)}; pass e.g. set(state.closed)"
             )
-        L, num = self.label, self._num
+        L = self.label
         informed = self.algorithm.informed
         f_part = ""
         if self.algorithm == Algorithm.ASTAR and ev.h is not None and ev.g is not None:

@@ -11,6 +11,8 @@ from __future__ import annotations
 import math
 from itertools import count
 
+from lecturekit._format import key
+from lecturekit._format import number as num
 from lecturekit.grids import GridMap
 from lecturekit.search.replan.paths import descend, follow_pointers, path_cost
 from lecturekit.search.replan.states import (
@@ -26,21 +28,6 @@ from lecturekit.search.trace import Event, Trace
 __all__ = ["ReplanTrace", "DStarTrace", "DStarLiteTrace"]
 
 INF = math.inf
-
-
-def num(x) -> str:
-    if x is None:
-        return "?"
-    if x == INF:
-        return "∞"
-    x = float(x)
-    return f"{x:g}" if x.is_integer() else f"{x:.4g}"
-
-
-def key_text(key) -> str:
-    return f"[{num(key[0])}; {num(key[1])}]"
-
-
 
 
 def _set_finite(d: dict, key, value) -> None:
@@ -377,13 +364,13 @@ class DStarLiteTrace(ReplanTrace):
         if kind == "move":
             return f"robot moves {L(ev.parent)} → {L(n)} (km {num(ev.old)} → {num(ev.g)})"
         if kind == "update":
-            key = "consistent, not queued" if ev.old is None else f"key {key_text(ev.old)}"
-            return f"UpdateVertex({L(n)}): g = {num(ev.g)}, rhs = {num(ev.h)}, {key}"
+            queued = "consistent, not queued" if ev.old is None else f"key {key(ev.old)}"
+            return f"UpdateVertex({L(n)}): g = {num(ev.g)}, rhs = {num(ev.h)}, {queued}"
         if kind == "expand":
             if ev.g == INF:
                 return (f"expand {L(n)}: underconsistent (g = {num(ev.old)} < rhs = {num(ev.h)}): "
                         "g ← ∞")
             return f"expand {L(n)}: overconsistent (g = {num(ev.old)} > rhs): g ← {num(ev.g)}"
         if kind == "requeue":
-            return f"{L(n)}: its key is out of date, queued again with {key_text(ev.old)}"
+            return f"{L(n)}: its key is out of date, queued again with {key(ev.old)}"
         return None
