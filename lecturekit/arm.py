@@ -30,9 +30,10 @@ from typing import Any, NamedTuple
 
 import numpy as np
 
+from lecturekit._format import number as _fmt
 from lecturekit._validate import choice, finite_array, positive
 from lecturekit.errors import InvalidInputError, UnreachablePointError
-from lecturekit.trajectory import JointTrajectory, Trajectory, _fmt, joint_trajectory
+from lecturekit.trajectory import JointTrajectory, Trajectory, joint_trajectory
 
 __all__ = ["TwoLinkArm", "IKSolutions", "ELBOWS"]
 

@@ -232,7 +232,7 @@ CATALOGUE = [
     (lambda: TwoLinkArm(2, 1).inverse(0.1, 0), UnreachablePointError, "it is 0.1 from the base"),
     (lambda: ARM.inverse(1e308, 1e308), UnreachablePointError, "point (1e+308, 1e+308) is out of reach"),
     (lambda: ARM.inverse([1, 5], [1, 0]), UnreachablePointError, "point (5, 0) is out of reach"),
-    (lambda: ARM.inverse(1.7e308, 1.7e308), UnreachablePointError, "it is inf from the base"),
+    (lambda: ARM.inverse(1.7e308, 1.7e308), UnreachablePointError, "it is ∞ from the base"),
     (lambda: ARM.inverse_both(3, 3), UnreachablePointError, "point (3, 3)"),
     (lambda: ARM.inverse(1, 1, elbow="left"), E, "unknown elbow 'left'; choose one of 'up', 'down'"),
     (lambda: ARM.inverse(1, 1, elbow=None), E, "unknown elbow None"),
