@@ -410,7 +410,7 @@ def plot_roadmap(polygons, graph: Graph | None = None, path: Sequence = (), ax=N
 
     Returns the axes.  Does not call ``plt.show()``.
     """
-    from lecturekit.plotting.search import _check_axes
+    from lecturekit.plotting.style import check_axes as _check_axes
 
     polys = _polygons(polygons)
     if graph is not None:

@@ -25,7 +25,7 @@ from matplotlib.figure import Figure
 from lecturekit._validate import boolean, finite, finite_array, integer, items, positive, shown
 from lecturekit.arm import TwoLinkArm
 from lecturekit.errors import InvalidInputError
-from lecturekit.plotting.search import _check_axes
+from lecturekit.plotting.style import check_axes as _check_axes
 from lecturekit.trajectory import Trajectory
 
 __all__ = [
