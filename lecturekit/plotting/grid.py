@@ -20,6 +20,7 @@ from lecturekit.plotting.style import (
     _check_search_state,
     _fmt,
     _state_cells,
+    cell_lines,
     check_axes,
     status_legend,
 )
@@ -251,13 +252,7 @@ def draw_grid(grid, ax=None, state=None, numbers=None, path=None, *, start=None,
                 color = "#BBBBBB" if grid.occupancy[r, c] else "#000000"
                 art.numbers[(r, c)] = ax.text(c, r + 0.28, "", ha="center", va="center",
                                               fontsize=nfs, color=color, zorder=2)
-    if cols <= 30 and rows <= 30:
-        ax.set_xticks(np.arange(-0.5, cols, 1), minor=True)
-        ax.set_yticks(np.arange(-0.5, rows, 1), minor=True)
-        ax.grid(which="minor", color="#C8C8C8", linewidth=0.6)
-        ax.tick_params(which="minor", length=0)
-    ax.set_xticks([])
-    ax.set_yticks([])
+    cell_lines(ax, rows, cols)
     for s in ax.spines.values():
         s.set_color("#888888")
     art.update(state, numbers, path or ())

@@ -20,6 +20,7 @@ from lecturekit.plotting.style import (
     _check_replan_state,
     _fmt,
     _state_cells,
+    cell_lines,
     check_axes,
 )
 
@@ -254,13 +255,7 @@ def draw_replan(grid, ax=None, state=None, *, true_grid=None, trail=(), show_val
                 art.values[(r, c)] = ax.text(c + 0.42, r - 0.42, "", ha="right", va="top",
                                              fontsize=fs, zorder=7, linespacing=1.0,
                                              family="monospace")
-    if cols <= 30 and rows <= 30:
-        ax.set_xticks(np.arange(-0.5, cols, 1), minor=True)
-        ax.set_yticks(np.arange(-0.5, rows, 1), minor=True)
-        ax.grid(which="minor", color="#C8C8C8", linewidth=0.6)
-        ax.tick_params(which="minor", length=0)
-    ax.set_xticks([])
-    ax.set_yticks([])
+    cell_lines(ax, rows, cols)
     if state is not None:
         art.update(state, true_grid, trail, show_values)
     if legend:

@@ -183,6 +183,17 @@ def _fmt(x) -> str:
     return "–" if x is None else number(x)  # (a cell with no value: a dash)
 
 
+def cell_lines(ax, rows: int, cols: int) -> None:
+    """Thin lines between the cells of a grid drawing (up to 30 x 30), and no ticks."""
+    if cols <= 30 and rows <= 30:
+        ax.set_xticks(np.arange(-0.5, cols, 1), minor=True)
+        ax.set_yticks(np.arange(-0.5, rows, 1), minor=True)
+        ax.grid(which="minor", color="#C8C8C8", linewidth=0.6)
+        ax.tick_params(which="minor", length=0)
+    ax.set_xticks([])
+    ax.set_yticks([])
+
+
 def _marker_path(marker: str):
     ms = MarkerStyle(marker)
     return ms.get_path().transformed(ms.get_transform())
