@@ -11,8 +11,16 @@ answered yet" to an untouched exercise, and never shows the answer.
   admissible grid heuristics, the cost of a replanned path and D*'s first RAISE state,
   cubic coefficients, peak velocity, trajectory values, via velocities, and the
   roadmap notebook's segment test and path.
+- :mod:`lecturekit.exercises.safety`: :func:`call_with_limit` runs a student's
+  function under a time limit and turns an exception, ``exit()`` or an endless
+  loop into a :class:`StudentCodeError` that names the student's line.
+
+No checker raises because of an answer (``10**400``, ``nan``, a function that
+never returns): it answers with feedback.  A bad *exercise* argument (a row
+the table does not have) is the notebook author's and raises a lecturekit error.
 """
 
 from lecturekit.exercises.base import Feedback, is_unanswered
+from lecturekit.exercises.safety import StudentCodeError, call_with_limit
 
-__all__ = ["Feedback", "is_unanswered"]
+__all__ = ["Feedback", "is_unanswered", "call_with_limit", "StudentCodeError"]

@@ -35,7 +35,19 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from lecturekit.exercises.base import correct, invalid, is_unanswered, not_answered, wrong
+from lecturekit.errors import InvalidInputError
+from lecturekit.exercises.base import (
+    TOO_LARGE,
+    checker,
+    correct,
+    invalid,
+    is_unanswered,
+    not_answered,
+    read_number,
+    shown,
+    whole_value,
+    wrong,
+)
 from lecturekit.search import bfs, check_heuristic, dfs, dijkstra, wavefront
 
 __all__ = [
@@ -46,6 +58,8 @@ __all__ = [
 
 INF = math.inf
 _MISSING = object()
+#: The longest list an answer may be (no search here expands more nodes).
+_MAX_ITEMS = 10_000
 _INF_WORDS = {"inf", "+inf", "infinity", "+infinity", "∞", "+∞", "oo"}
 
 
@@ -84,7 +98,7 @@ def _match_node(space, x):
                 folded.setdefault(lab.casefold(), []).append(n)
             if len(folded.get(s.casefold(), [])) == 1:
                 return folded[s.casefold()][0]
-        elif isinstance(x, (int, np.integer)) and not isinstance(x, bool):
+        elif isinstance(x, (int, np.integer)) and not isinstance(x, bool) and abs(int(x)) < 10**18:
             labels = {space.node_label(n): n for n in space.nodes}
             return labels.get(str(int(x)), _MISSING)
         return _MISSING
@@ -94,12 +108,9 @@ def _match_node(space, x):
         if not m:
             return _MISSING
         x = (int(m.group(1)), int(m.group(2)))
-    if isinstance(x, (tuple, list, np.ndarray)) and len(x) == 2:
-        try:
-            cell = (int(x[0]), int(x[1]))
-        except (TypeError, ValueError):
-            return _MISSING
-        if any(isinstance(v, bool) for v in x) or any(float(v) != int(v) for v in x):
+    if isinstance(x, (tuple, list, np.ndarray)) and np.ndim(x) == 1 and len(x) == 2:
+        cell = (whole_value(x[0]), whole_value(x[1]))
+        if None in cell:
             return _MISSING
         return cell if space.is_free(cell) else _MISSING
     return _MISSING
@@ -111,12 +122,14 @@ def _sequence_items(answer):
         s = answer.strip()
         if not s:
             return []
+        if len(s) > _MAX_ITEMS * 4:
+            return None
         if re.search(r"[,\s\-–>→;|]", s):
             return [p for p in re.split(r"\s*(?:->|→|[,;|\-–]|\s)\s*", s) if p]
         return list(s)  # "ACDF"
     if isinstance(answer, (list, tuple)):
-        return list(answer)
-    if isinstance(answer, np.ndarray) and answer.ndim >= 1:
+        return list(answer) if len(answer) <= _MAX_ITEMS else None
+    if isinstance(answer, np.ndarray) and answer.ndim >= 1 and answer.size <= 2 * _MAX_ITEMS:
         return [tuple(a) if np.ndim(a) else a.item() for a in answer]
     return None
 
@@ -126,7 +139,10 @@ def _node_list(space, answer, exercise: str, what: str):
     items = _sequence_items(answer)
     form = _list_form(space)
     if items is None:
-        return None, invalid(exercise, f"give {what} as {form}; got {type(answer).__name__}")
+        got = (f"a list of {len(answer)} items (more than any search here expands)"
+               if isinstance(answer, (list, tuple, str)) or isinstance(answer, np.ndarray)
+               and answer.ndim == 1 else type(answer).__name__)
+        return None, invalid(exercise, f"give {what} as {form}; got {got}")
     if not items:
         return None, invalid(exercise, f"your list is empty; give {what} as {form}")
     out = []
@@ -135,7 +151,7 @@ def _node_list(space, answer, exercise: str, what: str):
         if n is _MISSING:
             names = ", ".join(_label(space, m) for m in _space_nodes(space)[:14])
             more = ", ..." if len(_space_nodes(space)) > 14 else ""
-            return None, invalid(exercise, f"item {i + 1}, {x!r}, is not a node of this graph "
+            return None, invalid(exercise, f"item {i + 1}, {shown(x)}, is not a node of this graph "
                                            f"(the nodes are {names}{more})")
         out.append(n)
     return out, None
@@ -152,22 +168,19 @@ def _list_form(space) -> str:
 
 
 def _as_value(x):
-    """A number (float, inf included) from an answer, or ``_MISSING``."""
-    if isinstance(x, bool):
-        return _MISSING
-    if isinstance(x, (int, float, np.integer, np.floating)):
-        v = float(x)
-        return _MISSING if math.isnan(v) else v
-    if isinstance(x, str):
-        s = x.strip().casefold()
-        if s in _INF_WORDS:
-            return INF
-        try:
-            v = float(s)
-        except ValueError:
-            return _MISSING
-        return _MISSING if math.isnan(v) else v
-    return _MISSING
+    """A number (float, inf included) from an answer, or ``_MISSING``; never raises."""
+    value, _ = read_number(x, words=_INF_WORDS)
+    return _MISSING if value is None else value
+
+
+def _why_not_number(x) -> str:
+    """Why ``x`` is not a number here, for a message ('' if it is one)."""
+    value, why = read_number(x, words=_INF_WORDS)
+    if value is not None:
+        return ""
+    if why == TOO_LARGE:
+        return " (an int that large is too large to compute with; write math.inf or '∞' for ∞)"
+    return ""
 
 
 def _same(a: float, b: float, tol: float = 1e-6) -> bool:
@@ -276,6 +289,7 @@ def _check_order(graph, start, answer, goal, kind: str, exercise: str):
     return wrong(exercise, msg + ".")
 
 
+@checker
 def check_bfs_order(graph, start, answer, goal=None, *, exercise: str = "BFS order"):
     """Check the order in which breadth-first search expands the nodes.
 
@@ -290,12 +304,14 @@ def check_bfs_order(graph, start, answer, goal=None, *, exercise: str = "BFS ord
     return _check_order(graph, start, answer, goal, "bfs", exercise)
 
 
+@checker
 def check_dfs_order(graph, start, answer, goal=None, *, exercise: str = "DFS order"):
     """Check the order in which depth-first search expands the nodes (see :func:`check_bfs_order`)."""
     return _check_order(graph, start, answer, goal, "dfs", exercise)
 
 
 # ---------------------------------------------------------------------- paths
+@checker
 def check_path(result, answer, *, exercise: str = "path"):
     """Check a path read off a search: start to goal, along edges, and cheapest.
 
@@ -361,14 +377,15 @@ def _row_of(table, row):
     rows = table.rows
     if isinstance(row, (int, np.integer)) and not isinstance(row, bool):
         if not 0 <= int(row) < len(rows):
-            raise ValueError(f"row index {row!r} is out of range; this table has rows 0 to {len(rows) - 1}")
+            raise InvalidInputError(f"row index {shown(row)} is out of range; this table has rows 0 "
+                                    f"to {len(rows) - 1}")
         return int(row), rows[int(row)]
     node = _match_node(table.result._space, row)
     for i, r in enumerate(rows):
         if r.expanded == node:
             return i, r
     names = ", ".join(table.result._space.node_label(r.expanded) for r in rows)
-    raise ValueError(f"row {row!r} is not a row of this table; its rows are {names}")
+    raise InvalidInputError(f"row {shown(row)} is not a row of this table; its rows are {names}")
 
 
 def _row_answer(table, answer, exercise: str):
@@ -391,12 +408,13 @@ def _row_answer(table, answer, exercise: str):
     for k, v in answer.items():
         n = _match_node(space, k)
         if n is _MISSING or n not in cols:
-            return None, invalid(exercise, f"{k!r} is not a column of this table; the columns are "
+            return None, invalid(exercise, f"{shown(k)} is not a column of this table; the columns are "
                                            f"{', '.join(map(L, cols))}")
         val = _as_value(v)
         if val is _MISSING:
-            return None, invalid(exercise, f"the value for {L(n)} is {v!r}; give a number, or "
-                                           "math.inf / '∞' for a node not reached yet")
+            return None, invalid(exercise, f"the value for {L(n)} is {shown(v)}{_why_not_number(v)}; "
+                                           "give a number, or math.inf / '∞' for a node not "
+                                           "reached yet")
         row[n] = val
     missing = [L(n) for n in cols if n not in row]
     if missing:
@@ -405,6 +423,7 @@ def _row_answer(table, answer, exercise: str):
     return row, None
 
 
+@checker
 def check_dijkstra_row(table, row, answer, *, exercise: str | None = None):
     """Check one row of Dijkstra's table method (the values written after expanding the row's node).
 
@@ -483,6 +502,7 @@ def check_dijkstra_row(table, row, answer, *, exercise: str | None = None):
     return wrong(exercise, "some value differs")  # pragma: no cover - the loop always returns
 
 
+@checker
 def check_boxed(table, row, answer, *, exercise: str | None = None):
     """Check which node is boxed in a row (the smallest unfinished value: expanded next).
 
@@ -496,11 +516,11 @@ def check_boxed(table, row, answer, *, exercise: str | None = None):
     if is_unanswered(answer):
         return not_answered(exercise, "Give the name of the node whose value you box, as a string.")
     if r.boxed is None:
-        raise ValueError(f"nothing is boxed in row {L(r.expanded)}: the search stops there")
+        raise InvalidInputError(f"nothing is boxed in row {L(r.expanded)}: the search stops there")
     n = _match_node(space, answer)
     if n is _MISSING or n not in table.columns:
         return invalid(exercise, f"give one node name, one of {', '.join(map(L, table.columns))}; "
-                                 f"got {answer!r}")
+                                 f"got {shown(answer)}")
     ok = {r.boxed, *r.tie_with}
     if n == r.boxed:
         extra = ""
@@ -530,13 +550,14 @@ def check_boxed(table, row, answer, *, exercise: str | None = None):
 # ---------------------------------------------------------------------- A* steps
 def _check_step(trace, step, *, need_next: bool):
     if not isinstance(step, (int, np.integer)) or isinstance(step, bool):
-        raise ValueError(f"step must be an int, got {step!r}")
+        raise InvalidInputError(f"step must be an int, got {shown(step)}")
     last = trace.n_steps - 1 if need_next else trace.n_steps
     if not 0 <= step <= last:
-        raise ValueError(f"step {step} is out of range; use 0 to {last} for this trace")
+        raise InvalidInputError(f"step {step} is out of range; use 0 to {last} for this trace")
     return int(step)
 
 
+@checker
 def check_next_expansion(result, step, answer, *, exercise: str | None = None):
     """Predict the node expanded next, after ``step`` expansions (step 0: only the start on OPEN).
 
@@ -545,7 +566,7 @@ def check_next_expansion(result, step, answer, *, exercise: str | None = None):
     """
     trace = result.trace
     if trace is None:
-        raise ValueError("the result has no trace; run the search with trace=True")
+        raise InvalidInputError("the result has no trace; run the search with trace=True")
     step = _check_step(trace, step, need_next=True)
     space = result._space
     L = space.node_label
@@ -555,7 +576,7 @@ def check_next_expansion(result, step, answer, *, exercise: str | None = None):
     n = _match_node(space, answer)
     if n is _MISSING:
         return invalid(exercise, f"give one node name (a string such as {_label(space, result.start)!r}); "
-                                 f"{answer!r} is not a node of this graph")
+                                 f"{shown(answer)} is not a node of this graph")
     state = trace.state_at(step)
     truth = trace.state_at(step + 1).current
     informed = trace.algorithm not in ("bfs", "dfs", "wavefront")
@@ -602,6 +623,7 @@ def check_next_expansion(result, step, answer, *, exercise: str | None = None):
                            "compute f for every node on OPEN.")
 
 
+@checker
 def check_f_value(result, step, node, answer, *, exercise: str | None = None):
     """Check f(node) = g(node) + h(node) as the search holds it after ``step`` expansions.
 
@@ -609,7 +631,7 @@ def check_f_value(result, step, node, answer, *, exercise: str | None = None):
     """
     trace = result.trace
     if trace is None:
-        raise ValueError("the result has no trace; run the search with trace=True")
+        raise InvalidInputError("the result has no trace; run the search with trace=True")
     step = _check_step(trace, step, need_next=False)
     space = result._space
     L = space.node_label
@@ -626,12 +648,12 @@ def check_f_value(result, step, node, answer, *, exercise: str | None = None):
             elif ev.kind == "keep":
                 keeps.append(ev)
     if last is None:
-        raise ValueError(f"{L(node)} has not been reached by step {step}")
+        raise InvalidInputError(f"{L(node)} has not been reached by step {step}")
     if is_unanswered(answer):
         return not_answered(exercise, "Give f as a number.")
     v = _as_value(answer)
     if v is _MISSING:
-        return invalid(exercise, f"give f as one number (an int or a float); got {answer!r}")
+        return invalid(exercise, f"give f as one number (an int or a float); got {shown(answer)}")
     g, h = last.g, (last.h or 0.0)
     f = g + h
     if _same(v, f):
@@ -665,6 +687,7 @@ def check_f_value(result, step, node, answer, *, exercise: str | None = None):
 
 
 # ---------------------------------------------------------------------- admissibility
+@checker
 def check_admissible(graph, goal, answer, heuristic=None, *, start=None,
                      exercise: str = "admissibility"):
     """Check which nodes' heuristic overestimates the true cost to ``goal``.
@@ -703,7 +726,7 @@ def check_admissible(graph, goal, answer, heuristic=None, *, start=None,
     for x in items:
         n = _match_node(graph, x)
         if n is _MISSING:
-            return invalid(exercise, f"{x!r} is not a node of this graph (the nodes are "
+            return invalid(exercise, f"{shown(x)} is not a node of this graph (the nodes are "
                                      f"{', '.join(map(L, graph.nodes))})")
         chosen.add(n)
     over = {n for n, _, _ in report.overestimates}
@@ -770,24 +793,28 @@ def _grid_answer(grid, answer, exercise: str):
     rows, cols = grid.shape
     form = (f"give the numbers as a {rows}x{cols} list of rows of ints (or a numpy array), like "
             f"[[...], [...]] with {rows} rows of {cols}")
-    if isinstance(answer, (str, bytes, Mapping)) or not hasattr(answer, "__len__"):
+    if isinstance(answer, (str, bytes, Mapping)) or not isinstance(answer, (list, tuple, np.ndarray)) \
+            or (isinstance(answer, np.ndarray) and answer.ndim == 0):
         return None, invalid(exercise, form + f"; got {type(answer).__name__}")
-    try:
-        arr = np.array(answer, dtype=object)
-    except (TypeError, ValueError):
-        return None, invalid(exercise, form)
-    if arr.shape != (rows, cols):
-        return None, invalid(exercise, form + f"; yours has shape {arr.shape}")
+    if len(answer) != rows or any(not isinstance(row, (list, tuple, np.ndarray))
+                                  or (isinstance(row, np.ndarray) and row.ndim != 1)
+                                  or len(row) != cols for row in answer):
+        got = (f"{len(answer)} rows" if len(answer) != rows else
+               "rows that are not all lists of the same length")
+        return None, invalid(exercise, form + f"; yours has {got}")
     out = np.zeros((rows, cols), dtype=int)
-    for (r, c), v in np.ndenumerate(arr):
-        val = _as_value(v)
-        if val is _MISSING or math.isinf(val) or not float(val).is_integer():
-            return None, invalid(exercise, f"cell ({r}, {c}) holds {v!r}; every cell needs a whole "
-                                           "number (1 for obstacles, 0 for a cell the wave never reaches)")
-        out[r, c] = int(val)
+    for r, row in enumerate(answer):
+        for c, v in enumerate(row):
+            val = whole_value(v)
+            if val is None:
+                return None, invalid(exercise, f"cell ({r}, {c}) holds {shown(v)}; every cell needs "
+                                               "a whole number (1 for obstacles, 0 for a cell the "
+                                               "wave never reaches)")
+            out[r, c] = val
     return out, None
 
 
+@checker
 def check_wavefront(grid, goal, answer, start=None, *, exercise: str = "wavefront numbers"):
     """Check a numbered wavefront grid: obstacles 1, the goal 2, +1 per ring outward from the goal.
 
@@ -851,6 +878,7 @@ def check_wavefront(grid, goal, answer, start=None, *, exercise: str = "wavefron
 
 
 # ---------------------------------------------------------------------- distances
+@checker
 def check_distance(p, q, answer, metric: str = "manhattan", *, exercise: str | None = None):
     """Check the Manhattan or Euclidean distance between two points ``p`` and ``q`` (integer coordinates).
 
@@ -860,7 +888,7 @@ def check_distance(p, q, answer, metric: str = "manhattan", *, exercise: str | N
     from lecturekit.grids import GridMap
 
     if metric not in ("manhattan", "euclidean"):
-        raise ValueError(f"metric must be 'manhattan' or 'euclidean', got {metric!r}")
+        raise InvalidInputError(f"metric must be 'manhattan' or 'euclidean', got {shown(metric)}")
     exercise = exercise or f"{metric} distance"
     (pr, pc), (qr, qc) = (int(p[0]), int(p[1])), (int(q[0]), int(q[1]))
     lo_r, lo_c = min(pr, qr), min(pc, qc)
@@ -875,7 +903,7 @@ def check_distance(p, q, answer, metric: str = "manhattan", *, exercise: str | N
         return not_answered(exercise, "Give the distance as a number.")
     v = _as_value(answer)
     if v is _MISSING or math.isinf(v):
-        return invalid(exercise, f"give the distance as one number (an int or a float); got {answer!r}")
+        return invalid(exercise, f"give the distance as one number (an int or a float); got {shown(answer)}")
     want = dist(metric)
     tol = 0.01
     if abs(v - want) <= tol:

@@ -33,7 +33,21 @@ from collections.abc import Callable, Mapping, Sequence
 
 import numpy as np
 
-from lecturekit.exercises.base import Feedback, correct, invalid, is_unanswered, not_answered, wrong
+from lecturekit.exercises.base import (
+    TOO_LARGE,
+    Feedback,
+    checker,
+    correct,
+    invalid,
+    is_unanswered,
+    not_answered,
+    read_number,
+    shown,
+    whole_value,
+    wrong,
+)
+from lecturekit.exercises.safety import StudentCodeError, call_with_limit
+from lecturekit.exercises.safety import time_limit as _time_limit
 
 __all__ = [
     "check_cubic_coefficients",
@@ -79,14 +93,29 @@ def _is_number(x) -> bool:
     return isinstance(x, numbers.Real)
 
 
+_INF_WORDS = ("inf", "+inf", "infinity", "∞", "math.inf")
+
+
 def _as_float(x):
-    """``x`` as a float, or None if it is not a number (``"inf"`` and ``"∞"`` are numbers)."""
-    if isinstance(x, str) and x.strip().casefold() in ("inf", "+inf", "infinity", "∞", "math.inf"):
-        return math.inf
+    """``x`` as a float, or None if it is not a number (``"inf"`` and ``"∞"`` are numbers).
+
+    Never raises: ``10**400`` (too large for a float) and ``nan`` are None,
+    and so is any other text.
+    """
+    if isinstance(x, str):
+        return math.inf if x.strip().casefold() in _INF_WORDS else None
     if not _is_number(x):
         return None
-    value = float(x)
-    return None if math.isnan(value) else value
+    value, _ = read_number(x)
+    return value
+
+
+def _not_a_number(name: str, item) -> str:
+    """Why ``item`` is not a number, as the start of a message."""
+    _, why = read_number(item)
+    if why == TOO_LARGE:
+        return f"{name} = {shown(item)} is too large to compute with"
+    return f"{name} = {shown(item)} is not a number"
 
 
 def _numbers(answer, names: Sequence[str], exercise: str, example: str):
@@ -96,9 +125,10 @@ def _numbers(answer, names: Sequence[str], exercise: str, example: str):
     names (``{"a0": ..., "a1": ...}``).
     """
     count = len(names)
-    form = f"give {count} numbers ({', '.join(names)}), e.g. answer = {example}"
+    form = (f"give {count} numbers ({', '.join(names)}), e.g. answer = {example}" if count != 1
+            else f"give 1 number ({names[0]}) in a list, e.g. answer = {example}")
     if isinstance(answer, str):
-        return invalid(exercise, f"you gave text ({answer!r}); {form} — numbers, not a string")
+        return invalid(exercise, f"you gave text ({shown(answer)}); {form} — numbers, not a string")
     if isinstance(answer, Mapping):
         missing = [n for n in names if n not in answer]
         if missing:
@@ -128,7 +158,7 @@ def _numbers(answer, names: Sequence[str], exercise: str, example: str):
     for name, item in zip(names, items):
         value = _as_float(item)
         if value is None:
-            return invalid(exercise, f"{name} = {item!r} is not a number; {form}")
+            return invalid(exercise, f"{_not_a_number(name, item)}; {form}")
         if math.isinf(value):
             return invalid(exercise, f"{name} is infinite; every value here is a finite number")
         out.append(value)
@@ -191,6 +221,7 @@ def _solve2(m, rhs):
         return None
 
 
+@checker
 def check_cubic_coefficients(theta0, thetaf, tf, answer, v0=0.0, vf=0.0, *,
                              exercise: str = "cubic coefficients") -> Feedback:
     """Check (a0, a1, a2, a3) of the cubic from ``theta0`` to ``thetaf`` in ``tf`` s.
@@ -284,6 +315,7 @@ def _cubic_feedback(exercise, got, right, theta0, thetaf, tf, v0, vf) -> Feedbac
 
 
 # ---------------------------------------------------------------------- peak velocity
+@checker
 def check_peak_velocity(theta0, thetaf, tf, answer, *, exercise: str = "peak velocity") -> Feedback:
     """Check ``(peak velocity in °/s, time in s)`` of the rest-to-rest cubic.
 
@@ -302,7 +334,7 @@ def check_peak_velocity(theta0, thetaf, tf, answer, *, exercise: str = "peak vel
     signed = float(traj.velocity(peak.t))
     if is_unanswered(answer):
         return not_answered(exercise, "Give a pair (peak velocity in °/s, time in s).")
-    if hasattr(answer, "_asdict") and {"value", "t"} <= set(answer._asdict()):
+    if isinstance(answer, tuple) and hasattr(answer, "_asdict") and {"value", "t"} <= set(answer._fields):
         answer = (answer.value, answer.t)
     if isinstance(answer, Mapping):
         keys = {k.casefold(): k for k in answer if isinstance(k, str)}
@@ -366,6 +398,7 @@ def _t5_peak(a2: float, a3: float) -> float:
 
 
 # ---------------------------------------------------------------------- values at a time
+@checker
 def check_trajectory_values(theta0, thetaf, tf, t, answer, *,
                             exercise: str = "θ, θ̇, θ̈ at t") -> Feedback:
     """Check ``(θ, θ̇, θ̈)`` at time ``t`` of the rest-to-rest cubic (degrees, °/s, °/s²).
@@ -408,6 +441,7 @@ def check_trajectory_values(theta0, thetaf, tf, t, answer, *,
 
 
 # ---------------------------------------------------------------------- via points
+@checker
 def check_via_velocities(angles, times, answer, mode: str = "heuristic", *,
                          exercise: str = "via-point velocities") -> Feedback:
     """Check the velocities at the interior via points (°/s), as :func:`via_points` chooses them.
@@ -428,7 +462,8 @@ def check_via_velocities(angles, times, answer, mode: str = "heuristic", *,
     if _is_number(answer) and len(inner) == 1:
         answer = [answer]
     names = [f"v{i}" for i in range(1, len(inner) + 1)]
-    if isinstance(answer, (list, tuple, np.ndarray)) and len(answer) == len(full) and len(full) != len(inner):
+    if (isinstance(answer, (list, tuple)) or (isinstance(answer, np.ndarray) and answer.ndim == 1)) \
+            and len(answer) == len(full) and len(full) != len(inner):
         got = _numbers(answer, [f"v{i}" for i in range(len(full))], exercise, "[v1, v2, ...]")
         if isinstance(got, Feedback):
             return got
@@ -472,6 +507,7 @@ def check_via_velocities(angles, times, answer, mode: str = "heuristic", *,
 
 
 # ---------------------------------------------------------------------- grids
+@checker
 def check_grid_expansions(grid, start, goal, answer, heuristic="default", *,
                           exercise: str = "expansions") -> Feedback:
     """Check how many cells A* (``heuristic="zero"``: Dijkstra) expands, the goal included.
@@ -489,9 +525,15 @@ def check_grid_expansions(grid, start, goal, answer, heuristic="default", *,
         return not_answered(exercise, "Give the number of expanded cells (an int).")
     value = _as_float(answer)
     if value is None:
+        why = read_number(answer)[1]
+        if why == TOO_LARGE:
+            return invalid(exercise, f"{shown(answer)} is too large to compute with; a count of "
+                                     "expanded cells is a whole number no larger than the grid")
+        if "nan" in why:
+            return invalid(exercise, "nan is not a count; a number of cells is a whole number ≥ 0")
         return invalid(exercise, f"give one whole number (the count of expanded cells), got "
                                  f"{type(answer).__name__}; e.g. answer = r.expansions")
-    if value != int(value) or value < 0:
+    if not math.isfinite(value) or not value.is_integer() or value < 0:
         return invalid(exercise, f"{_num(value)} is not a count; a number of cells is a whole number ≥ 0")
     value = int(value)
     if value == n:
@@ -512,29 +554,55 @@ def check_grid_expansions(grid, start, goal, answer, heuristic="default", *,
     return _guard(wrong(exercise, msg), [n], allowed)
 
 
+@checker
 def check_heuristic_admissible_on_grid(grid, goal, answer, *, better_than: str | None = None,
-                                       start=None, exercise: str = "admissible heuristic") -> Feedback:
+                                       start=None, exercise: str = "admissible heuristic",
+                                       time_limit: float | None = None) -> Feedback:
     """Check a heuristic for ``grid`` (a function of a (row, col) cell, or a name).
 
     It must never overestimate the cheapest cost to ``goal``
     (:func:`~lecturekit.search.check_heuristic`).  With ``better_than`` (a
     heuristic name) and ``start`` it must also expand fewer cells than that one.
+
+    A function is called once per free cell, all calls together under
+    ``time_limit`` seconds (default
+    :data:`lecturekit.exercises.safety.DEFAULT_SECONDS`): one that loops
+    forever, raises or returns something that is not a number ≥ 0 gets
+    feedback that says so (and the line of the student's code), never an
+    exception or a hung kernel.
     """
     from lecturekit.errors import HeuristicError
     from lecturekit.search import astar, check_heuristic
 
+    seconds = _time_limit(time_limit)
     if is_unanswered(answer):
         return not_answered(exercise, "Give a function h(cell) -> number (or a heuristic name).")
     if not (callable(answer) or isinstance(answer, str)):
         return invalid(exercise, f"give a function of a cell, def h(cell): r, c = cell; ...; "
                                  f"answer = h (got a {type(answer).__name__})")
+    heuristic = answer
+    if callable(answer):
+        cells = grid.free_cells
+        try:
+            values = call_with_limit(_evaluate_each, answer, cells, seconds=seconds)
+        except StudentCodeError as err:
+            return invalid(exercise, f"{err}. Your heuristic is called with one (row, col) tuple "
+                                     "and must return a number ≥ 0.")
+        heuristic = {}
+        for cell, value in zip(cells, values):
+            number, why = read_number(value)
+            if number is None or not math.isfinite(number) or number < 0:
+                what = ("too large to compute with" if why == TOO_LARGE else
+                        "negative" if number is not None and number < 0 else
+                        "not finite" if number is not None else why)
+                return invalid(exercise, f"your heuristic returned {shown(value)} for the cell "
+                                         f"{cell} ({what}); h must return a finite number ≥ 0 "
+                                         "for every cell")
+            heuristic[cell] = number
     try:
-        report = check_heuristic(grid, goal, answer)
+        report = check_heuristic(grid, goal, heuristic)
     except HeuristicError as err:
         return invalid(exercise, str(err))
-    except Exception as err:  # the student's function raised: say where, as advice
-        return invalid(exercise, f"your heuristic raised {type(err).__name__}: {err}. It is called "
-                                 "with one (row, col) tuple and must return a number ≥ 0.")
     if report.overestimates:
         cell, h, true = report.overestimates[0]
         manhattan = all(
@@ -547,7 +615,7 @@ def check_heuristic_admissible_on_grid(grid, goal, answer, *, better_than: str |
         return wrong(exercise, f"not admissible: at {cell} h = {_num(h)}, but the cheapest way to the "
                                f"goal costs only {_num(true)}; A* may then return a longer path.")
     if better_than is not None and start is not None:
-        mine = astar(grid, start, goal, heuristic=answer).expansions
+        mine = astar(grid, start, goal, heuristic=heuristic).expansions
         theirs = astar(grid, start, goal, heuristic=better_than).expansions
         if mine >= theirs:
             return wrong(exercise, f"admissible, but A* expands {mine} cells with it and {theirs} with "
@@ -558,7 +626,13 @@ def check_heuristic_admissible_on_grid(grid, goal, answer, *, better_than: str |
     return correct(exercise, "correct: h never overestimates, so A* returns a cheapest path.")
 
 
+def _evaluate_each(h, cells) -> list:
+    """``[h(cell) for cell in cells]`` (what the time limit runs: only the student's code inside)."""
+    return [h(cell) for cell in cells]
+
+
 # ---------------------------------------------------------------------- replanning
+@checker
 def check_replan_cost(grid, robot, goal, blocked, answer, *, exercise: str = "replanned cost") -> Feedback:
     """Check the cost of the cheapest path from ``robot`` to ``goal`` once ``blocked`` cells are walls.
 
@@ -575,7 +649,11 @@ def check_replan_cost(grid, robot, goal, blocked, answer, *, exercise: str = "re
         return not_answered(exercise, "Give the cost of the new path from the robot's cell (a number).")
     value = _as_float(answer)
     if value is None:
-        return invalid(exercise, f"give one number (the path cost), got {type(answer).__name__}")
+        reason = read_number(answer)[1]
+        why = ("an int too large to compute with" if reason == TOO_LARGE
+               else "nan" if "nan" in reason else type(answer).__name__)
+        return invalid(exercise, f"give one number (the path cost; math.inf if the goal cannot "
+                                 f"be reached), got {why}")
     if _close(value, after.cost):
         return correct(exercise, "correct: the replanned path is a cheapest path on the new map.")
     before = astar(grid, robot, goal)
@@ -617,14 +695,18 @@ def _dstar_replan_events(scenario, discovery: int):
 
 
 def _cell(value):
+    """``(row, col)`` from an answer's cell (a pair of whole numbers), or None; never raises."""
     if isinstance(value, np.ndarray):
+        if value.ndim != 1:
+            return None
         value = value.tolist()
-    if isinstance(value, (tuple, list)) and len(value) == 2 and all(
-            _is_number(v) and float(v) == int(v) for v in value):
-        return (int(value[0]), int(value[1]))
+    if isinstance(value, (tuple, list)) and len(value) == 2 and all(_is_number(v) for v in value):
+        cell = (whole_value(value[0]), whole_value(value[1]))
+        return None if None in cell else cell
     return None
 
 
+@checker
 def check_dstar_raise(scenario, answer, discovery: int = 0, *,
                       exercise: str = "first RAISE state") -> Feedback:
     """Check ``(cell, k)``: the first RAISE state D*'s replan takes off OPEN, and its key k.
@@ -644,9 +726,9 @@ def check_dstar_raise(scenario, answer, discovery: int = 0, *,
         return invalid(exercise, "give a pair (cell, k): the cell as (row, col) and its key k as a number")
     cell, k = _cell(answer[0]), _as_float(answer[1])
     if cell is None:
-        return invalid(exercise, f"the cell {answer[0]!r} is not a (row, col) pair of whole numbers")
+        return invalid(exercise, f"the cell {shown(answer[0])} is not a (row, col) pair of whole numbers")
     if k is None:
-        return invalid(exercise, f"k = {answer[1]!r} is not a number (∞ may be written math.inf)")
+        return invalid(exercise, f"{_not_a_number('k', answer[1])} (∞ may be written math.inf)")
     if not raises:
         return invalid(exercise, "this discovery raises no state; the exercise needs another scenario")
     first = raises[0]
@@ -679,6 +761,7 @@ def check_dstar_raise(scenario, answer, discovery: int = 0, *,
 
 
 # ---------------------------------------------------------------------- roadmaps
+@checker
 def check_roadmap_path(polygons, start, goal, answer, *, exercise: str = "shortest roadmap path") -> Feedback:
     """Check a path on the visibility graph, given as node names from ``"S"`` to ``"G"``."""
     from lecturekit.roadmap import visibility_graph
@@ -688,17 +771,24 @@ def check_roadmap_path(polygons, start, goal, answer, *, exercise: str = "shorte
     best = astar(g, "S", "G")
     if is_unanswered(answer):
         return not_answered(exercise, "Give the path as a list of node names, e.g. ['S', ..., 'G'].")
-    if isinstance(answer, str):
+    form = "give a list of node names like ['S', 'A1', 'G']"
+    if isinstance(answer, str) and len(answer) <= 10_000:
         items = [p for p in re.split(r"[\s,\-–>→]+", answer.strip()) if p]
-    elif isinstance(answer, (list, tuple)):
+    elif isinstance(answer, (list, tuple)) and len(answer) <= 10_000:
         items = list(answer)
     else:
-        return invalid(exercise, "give a list of node names like ['S', 'A1', 'G'], got "
-                                 f"{type(answer).__name__}")
-    items = [str(x).strip() for x in items]
+        got = "a very long answer" if isinstance(answer, (str, list, tuple)) else type(answer).__name__
+        return invalid(exercise, f"{form}, got {got}")
+    names = []
+    for x in items:
+        if not isinstance(x, (str, numbers.Integral)) or isinstance(x, bool) or (
+                not isinstance(x, str) and abs(x) > 10**6):
+            return invalid(exercise, f"{shown(x)} is not a node name; {form}")
+        names.append(str(x).strip())
+    items = names
     unknown = [x for x in items if x not in g]
     if unknown:
-        return invalid(exercise, f"{unknown[0]!r} is not a node; the nodes are {', '.join(g.nodes)}")
+        return invalid(exercise, f"{shown(unknown[0])} is not a node; the nodes are {', '.join(g.nodes)}")
     if not items or items[0] != "S" or items[-1] != "G":
         return wrong(exercise, "a path starts at 'S' and ends at 'G'.")
     for u, v in zip(items, items[1:]):
@@ -726,28 +816,42 @@ _SEGMENT_CASES = (
 )
 
 
-def check_segment_test(function: Callable, *, exercise: str = "segment crossing test") -> Feedback:
+@checker
+def check_segment_test(function: Callable, *, exercise: str = "segment crossing test",
+                       time_limit: float | None = None) -> Feedback:
     """Check a student's ``crosses(p, q, a, b)`` against :func:`lecturekit.roadmap.segments_cross`.
 
     Names the first case where the two disagree (touching counts as *not*
-    crossing: the robot may graze an obstacle's corner).
+    crossing: the robot may graze an obstacle's corner).  The function gets
+    ``time_limit`` seconds for all cases together (default
+    :data:`lecturekit.exercises.safety.DEFAULT_SECONDS`); one that loops
+    forever or raises gets feedback naming the case and the line of its code.
     """
+    import time
+
     from lecturekit.roadmap import segments_cross
 
+    seconds = _time_limit(time_limit)
     if is_unanswered(function):
         return not_answered(exercise, "Give your function: answer = crosses.")
     if not callable(function):
         return invalid(exercise, f"give the function itself (answer = crosses, no brackets), got "
                                  f"{type(function).__name__}")
+    deadline = time.monotonic() + seconds
     for name, (p, q, a, b) in _SEGMENT_CASES:
         want = segments_cross(p, q, a, b)
         try:
-            got = function(p, q, a, b)
-        except Exception as err:
-            return invalid(exercise, f"your function raised {type(err).__name__}: {err} on {name} "
-                                     f"{p}–{q} and {a}–{b}; it gets four (x, y) tuples")
+            got = call_with_limit(function, p, q, a, b,
+                                  seconds=max(deadline - time.monotonic(), 1e-3))
+        except StudentCodeError as err:
+            if err.kind == "timeout":
+                text = str(err).replace(f"within {err.seconds:g} s", f"within {seconds:g} s")
+                return invalid(exercise, f"{text} (on {name}: {p}–{q} and {a}–{b})")
+            return invalid(exercise, f"{err} on {name} {p}–{q} and {a}–{b}; it gets four (x, y) "
+                                     "tuples")
         if not isinstance(got, (bool, np.bool_)):
-            return invalid(exercise, f"your function returned {got!r}; it should return True or False")
+            return invalid(exercise, f"your function returned {shown(got)}; it should return True "
+                                     "or False")
         if bool(got) != want:
             if got:
                 if "beyond" in name:

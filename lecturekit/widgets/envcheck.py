@@ -72,6 +72,20 @@ def _installed(distribution: str) -> str | None:
         return None
 
 
+def _readable(version_of: Callable) -> Callable[[str], str | None]:
+    """``version_of`` made safe: a version that is not a string, or an error, reads as 'unreadable'."""
+    def read(name: str) -> str | None:
+        try:
+            version = version_of(name)
+        except Exception as exc:
+            return f"unreadable ({type(exc).__name__})"
+        if version is None or isinstance(version, str):
+            return version
+        return f"unreadable ({type(version).__name__})"
+
+    return read
+
+
 def _package(name: str, required: bool = True,
              version_of: Callable[[str], str | None] = _installed) -> CheckItem:
     version = version_of(name)
@@ -236,7 +250,16 @@ def check_environment(version_of: Callable[[str], str | None] | None = None) -> 
     >>> broken.ok, broken["ipywidgets"].fix.split(":")[0]
     (False, 'ipywidgets >= 8.1 is needed')
     """
-    version_of = _installed if version_of is None else version_of
+    if version_of is None:
+        version_of = _installed
+    elif not callable(version_of):
+        from lecturekit.errors import InvalidInputError
+
+        raise InvalidInputError(
+            f"version_of must be a function name -> version string or None, got "
+            f"{type(version_of).__name__}; call check_environment() without it")
+    else:
+        version_of = _readable(version_of)
     python = ".".join(map(str, sys.version_info[:3]))
     python_ok = sys.version_info[:2] >= _PYTHON_MINIMUM
     items = [CheckItem("Python", python, python_ok,

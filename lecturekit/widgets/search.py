@@ -32,7 +32,8 @@ from collections import OrderedDict
 import ipywidgets as widgets
 import numpy as np
 
-from lecturekit.errors import BlockedCellError, InvalidInputError, NodeNotFoundError
+from lecturekit._validate import boolean, integer, positive, shown
+from lecturekit.errors import BlockedCellError, InvalidInputError, LecturekitError, NodeNotFoundError
 from lecturekit.plotting.search import (
     _fmt,
     draw_graph,
@@ -40,7 +41,7 @@ from lecturekit.plotting.search import (
     status_legend,
     statuses_for,
 )
-from lecturekit.widgets._controls import PngFigure, StepControls, StepperBase, part
+from lecturekit.widgets._controls import PngFigure, StepControls, StepperBase, part, whole_number
 
 __all__ = ["SearchStepper", "DijkstraTableStepper", "GridStepper", "ReplanStepper", "drive",
            "ALGORITHMS", "ALGORITHM_NAMES"]
@@ -225,6 +226,9 @@ class SearchStepper(StepperBase):
                 "e.g. astar(graph, 'S', 'G', trace=True)")
         from lecturekit.grids import GridMap
 
+        show_h = boolean("show_h", show_h)
+        max_rows = integer("max_rows", max_rows, "give how many OPEN rows to show, e.g. 14",
+                           minimum=1)
         self.result = result
         self.trace = trace
         self.graph = result._space
@@ -263,7 +267,7 @@ class SearchStepper(StepperBase):
         self.inspect_html = part(widgets.HTML, "lk-inspect-result")
         self.controls = StepControls(trace.n_steps, self._render, jumps=jumps,
                                      find_next=trace.find_next, interval=interval)
-        self.inspect_text.observe(lambda _c: self.controls.run(self._update_inspect),
+        self.inspect_text.observe(self.controls.callback(lambda _c: self._update_inspect()),
                                   names="value")
         side = widgets.VBox([self.open_html, self.closed_html, self.inspect_text,
                              self.inspect_html],
@@ -272,8 +276,8 @@ class SearchStepper(StepperBase):
         super().__init__([self.title_html, top, self.sentence_html, self.controls])
         self.add_class("lk-search-stepper")
         self._render(0)
-        if step:
-            self.go(step)
+        if step:  # a bad first step is the notebook author's: it raises
+            self.go(whole_number("step", step, 0, self.n_steps))
 
     # ---------------------------------------------------------------- reading
     @property
@@ -340,37 +344,60 @@ class SearchStepper(StepperBase):
         self.sentence_html.value = _sentence_html(k, self.trace.n_steps, self.trace.sentence(k))
         self.open_html.value = open_table_html(self.trace, st, self._label, self.max_rows)
         self.closed_html.value = closed_html(self.trace, st, self._label)
-        self._update_inspect()
+        self._update_inspect(quiet=True)
 
     def _find_node(self, text: str):
         for n in (self.graph.nodes if not self._is_grid else ()):
             if self._label(n) == text or n == text:
                 return n
         if self._is_grid:
-            import ast
+            import re
 
-            try:
-                cell = ast.literal_eval(text)
-            except (ValueError, SyntaxError):
-                cell = text
+            m = re.fullmatch(r"\(?\s*(-?\d{1,9})\s*,\s*(-?\d{1,9})\s*\)?", text)
+            if not m:
+                rows, cols = self.graph.shape
+                raise NodeNotFoundError(
+                    f"node {shown(text)} is not a cell of this {rows}x{cols} grid; type "
+                    f"(row, col) with 0 <= row < {rows} and 0 <= col < {cols}, e.g. (0, 1)")
+            cell = (int(m.group(1)), int(m.group(2)))
+            if self.graph.in_bounds(cell):
+                return cell  # a wall too: it is described as one
             return self.graph.require_node(cell, "node")
         return self.graph.require_node(text, "node")
 
-    def _update_inspect(self) -> None:
+    def inspect(self, node) -> None:
+        """Type ``node`` into the inspect box (its name, or ``"(row, col)"`` on a grid)."""
+        self.controls.run(self._inspect, node)
+
+    def _inspect(self, node) -> None:
+        text = node if isinstance(node, str) else shown(node)
+        self._find_node(text.strip())  # an unknown node raises before the box changes
+        self.inspect_text.value = text
+
+    def _update_inspect(self, quiet: bool = False) -> None:
+        """Describe the node typed in the inspect box; ``quiet``: an unknown one is left blank.
+
+        The message for an unknown node is shown once, when it is typed;
+        stepping on with it still in the box just leaves the description empty.
+        """
         text = self.inspect_text.value.strip()
         if not text:
             self.inspect_html.value = ""
             return
         try:
             node = self._find_node(text)
-        except NodeNotFoundError:
+        except LecturekitError:
             self.inspect_html.value = ""
+            if quiet:
+                return
             raise
         st = self.state
         L = self._label
         status = self.node_status(node)
         parts = [f"<b>{_esc(L(node))}</b>: {status}"]
-        if node in st.g:
+        if status == "wall":
+            pass
+        elif node in st.g:
             via = st.parent.get(node)
             parts.append(f"g = {_fmt(st.g[node])}" + (f" via {_esc(L(via))}" if via is not None
                                                       else " (the start)"))
@@ -428,6 +455,7 @@ class DijkstraTableStepper(StepperBase):
                  figsize=(4.2, 3.2), dpi: int = 90, interval: int = 900) -> None:
         from lecturekit.search.dijkstra import DijkstraTable
 
+        show_graph = boolean("show_graph", show_graph)
         if not isinstance(table, DijkstraTable):
             raise InvalidInputError(
                 f"DijkstraTableStepper needs a DijkstraTable, got {type(table).__name__}; "
@@ -460,8 +488,8 @@ class DijkstraTableStepper(StepperBase):
         super().__init__([top, self.sentence_html, self.controls])
         self.add_class("lk-dijkstra-stepper")
         self._render(0)
-        if step:
-            self.go(step)
+        if step:  # a bad first step is the notebook author's: it raises
+            self.go(whole_number("step", step, 0, self.n_steps))
 
     def _find_next(self, step, kinds):
         if "backtrack" in kinds and step < self.n_rows + 1 <= self.n_steps:
@@ -470,7 +498,8 @@ class DijkstraTableStepper(StepperBase):
 
     # ---------------------------------------------------------------- reading
     def sentence_at(self, k: int) -> str:
-        """What step ``k`` does, in words."""
+        """What step ``k`` does, in words (``k`` from 0 to ``n_steps``)."""
+        k = self._step_arg(k)
         L, fmt = self._label, self.table._fmt
         R = self.n_rows
         if k == 0:
@@ -497,7 +526,8 @@ class DijkstraTableStepper(StepperBase):
         return f"{L(node)}'s {fmt(value)} was written in row {L(row)} → {L(row)}"
 
     def highlight_at(self, k: int) -> set:
-        """The cells ``(row index, node)`` highlighted at step ``k``."""
+        """The cells ``(row index, node)`` highlighted at step ``k`` (0 to ``n_steps``)."""
+        k = self._step_arg(k)
         cells = set()
         for node, row, _ in self._back[:max(0, k - self.n_rows)]:
             i = self._row_of[row] if row is not None else 0
@@ -552,6 +582,9 @@ class DijkstraTableStepper(StepperBase):
 
 
 # ============================================================================ GridStepper
+#: The longest map text the GridStepper takes (a 100x100 grid with its newlines fits).
+_MAX_MAP_CHARS = 20_000
+
 _MAP_CSS = ("<style>.lk-map-text textarea{font-family:monospace;line-height:1.15;}"
             ".lk-grid-panel{margin-right:8px}</style>")
 
@@ -648,11 +681,13 @@ class GridStepper(StepperBase):
     Examples
     --------
     >>> w = GridStepper("S..#\\n.#..\\n...G", algorithm="bfs", compare="astar")
-    >>> w.last(); w.counters["path_moves"], w.results[1].algorithm
-    (5, 'astar')
+    >>> w.last(); w.counters["path_moves"], w.results[1].algorithm == "astar"
+    (5, True)
     >>> w.apply_map("S.#\\n#..\\n..X")
     >>> w.error_message.startswith("unknown map character 'X'")
     True
+    >>> w.set_start(5); w.start, w.error_message.split(";")[0]
+    ((0, 0), 'start 5 is not a cell of this 3x4 grid')
     """
 
     def __init__(self, grid, start=None, goal=None, algorithm: str = "astar", heuristic=None,
@@ -680,7 +715,7 @@ class GridStepper(StepperBase):
         if heuristic not in HEURISTICS:
             raise InvalidInputError(
                 f"unknown heuristic {heuristic!r}; choose one of {', '.join(HEURISTICS)}")
-        self.fig_width = fig_width
+        self.fig_width = positive("fig_width", fig_width, "inches", "e.g. fig_width=4.4")
         self.dpi = dpi
         self.panels = [_GridPanel("main"), _GridPanel("compare")]
 
@@ -733,15 +768,16 @@ class GridStepper(StepperBase):
 
         self.controls = StepControls(0, self._render, interval=interval)
         self._quiet = False
-        self.apply_button.on_click(lambda _b: self.apply_map(self.map_text.value))
-        self.toggle_button.on_click(lambda _b: self.toggle_wall(self._cell_input()))
-        self.start_button.on_click(lambda _b: self.set_start(self._cell_input()))
-        self.goal_button.on_click(lambda _b: self.set_goal(self._cell_input()))
+        cb = self.controls.callback  # controls never raise: a bad value is shown (see _controls)
+        self.apply_button.on_click(cb(lambda _b: self.apply_map(self.map_text.value)))
+        self.toggle_button.on_click(cb(lambda _b: self.toggle_wall(self._cell_input())))
+        self.start_button.on_click(cb(lambda _b: self.set_start(self._cell_input())))
+        self.goal_button.on_click(cb(lambda _b: self.set_goal(self._cell_input())))
         for w, key in ((self.algorithm_dropdown, "algorithm"), (self.compare_dropdown, "compare"),
                        (self.heuristic_dropdown, "heuristic"),
                        (self.connectivity_toggle, "connectivity")):
-            w.observe(lambda c, key=key: self._input_changed(key, c["new"]), "value")
-        self.numbers_checkbox.observe(lambda _c: self.controls.run(self._redraw), "value")
+            w.observe(cb(lambda c, key=key: self._input_changed(key, c["new"])), "value")
+        self.numbers_checkbox.observe(cb(lambda _c: self._redraw()), "value")
 
         # the first problem: errors here are the notebook author's, so they raise
         grid = GridMap(grid.occupancy, connectivity, start=start, goal=goal)
@@ -767,15 +803,33 @@ class GridStepper(StepperBase):
         super().__init__([widgets.HTML(_MAP_CSS), row1, row2, self.warning_html,
                           self.panel_box, self.controls, editors])
         self.add_class("lk-grid-stepper")
-        if step:
-            self.go(step)
+        if step:  # a bad first step is the notebook author's: it raises
+            self.go(whole_number("step", step, 0, self.n_steps))
 
     # ---------------------------------------------------------------- problem
     @staticmethod
-    def _check_algorithm(name) -> None:
-        if name not in ALGORITHMS:
+    def _check_algorithm(name, role: str = "algorithm") -> str:
+        if not isinstance(name, str) or name not in ALGORITHMS:
             raise InvalidInputError(
-                f"unknown algorithm {name!r}; choose one of {', '.join(ALGORITHMS)}")
+                f"unknown {role} {shown(name)}; choose one of {', '.join(ALGORITHMS)}")
+        return name
+
+    @staticmethod
+    def _check_heuristic(name) -> str:
+        from lecturekit.grids import HEURISTICS
+
+        if not isinstance(name, str) or name not in HEURISTICS:
+            raise InvalidInputError(
+                f"unknown grid heuristic {shown(name)}; choose one of {', '.join(HEURISTICS)} "
+                "(the widget steps a named heuristic; for your own h(cell) call "
+                "astar(grid, start, goal, heuristic=h, trace=True) and show it in a SearchStepper)")
+        return name
+
+    @staticmethod
+    def _check_connectivity(value) -> int:
+        if isinstance(value, (bool, np.bool_)) or value not in (4, 8):
+            raise InvalidInputError(f"connectivity must be 4 or 8, got {shown(value)}")
+        return int(value)
 
     def _search(self, grid, algorithm, heuristic):
         from lecturekit.search import astar, bfs, dfs, dijkstra, wavefront
@@ -787,13 +841,30 @@ class GridStepper(StepperBase):
         return fn(grid, s, g, trace=True)
 
     def _set_problem(self, grid, algorithm, heuristic, compare, redraw: bool = False) -> None:
-        """Run the search(es) on ``grid``; only when all succeed does the widget switch."""
-        self._check_algorithm(algorithm)
+        """Run the search(es) on ``grid``; the widget switches only when everything succeeds.
+
+        Every value is checked and both searches run before anything changes;
+        should drawing the new problem fail all the same, the old one is put
+        back.
+        """
+        algorithm = self._check_algorithm(algorithm)
         if compare is not None:
-            self._check_algorithm(compare)
+            compare = self._check_algorithm(compare, "comparison")
+        heuristic = self._check_heuristic(heuristic)
         results = [self._search(grid, algorithm, heuristic)]
         if compare is not None:
             results.append(self._search(grid, compare, heuristic))
+        old = None
+        if getattr(self, "grid", None) is not None:
+            old = (self.grid, self.algorithm, self.heuristic, self.compare, self.results, self.step)
+        try:
+            self._install(grid, algorithm, heuristic, compare, results, 0)
+        except BaseException:
+            if old is not None:
+                self._install(*old)
+            raise
+
+    def _install(self, grid, algorithm, heuristic, compare, results, step) -> None:
         shape_changed = getattr(self, "grid", None) is None or self.grid.shape != grid.shape
         self.grid, self.algorithm, self.heuristic, self.compare = grid, algorithm, heuristic, compare
         self.start, self.goal = grid.start, grid.goal
@@ -806,7 +877,7 @@ class GridStepper(StepperBase):
                 panel.rebuild(grid, grid.start, grid.goal, self.fig_width, self.dpi)
         self.panels[1].box.layout.display = None if compare is not None else "none"
         self._sync_inputs()  # the inputs show the problem (without firing their observers)
-        self.map_text.value = grid.to_text()
+        self._quiet_set(self.map_text, grid.to_text())
         if shape_changed:
             self.map_text.rows = min(max(grid.shape[0], 3), 14)
         self.heuristic_dropdown.disabled = "astar" not in (algorithm, compare)
@@ -821,7 +892,7 @@ class GridStepper(StepperBase):
             panel.title.value = (f'<b>{_esc(ALGORITHM_NAMES[r.algorithm])}</b>{_esc(extra)}, '
                                  f'{grid.connectivity}-connected')
         n = max(r.trace.n_steps for r in results)
-        self.controls.set_n_steps(n, 0)
+        self.controls.set_n_steps(n, min(step, n))
 
     def _quiet_set(self, w, value) -> None:
         """Show ``value`` in an input without treating it as the student's change."""
@@ -833,10 +904,14 @@ class GridStepper(StepperBase):
                 self._quiet = False
 
     def _input_changed(self, key: str, value) -> None:
-        if not self._quiet:
-            ok = self.controls.run(self._change, **{key: value}) is not None
-            if not ok:  # put the inputs back to the problem still shown
-                self._sync_inputs()
+        """A dropdown or the toggle changed: search again, or put the inputs back and say why."""
+        if self._quiet:
+            return
+        try:
+            self._change(**{key: value})
+        except BaseException:
+            self._sync_inputs()  # the inputs show the problem still shown
+            raise
 
     def _sync_inputs(self) -> None:
         self._quiet_set(self.algorithm_dropdown, self.algorithm)
@@ -844,20 +919,41 @@ class GridStepper(StepperBase):
         self._quiet_set(self.heuristic_dropdown, self.heuristic)
         self._quiet_set(self.connectivity_toggle, self.grid.connectivity)
 
-    def _change(self, *, algorithm=None, compare=False, heuristic=None, connectivity=None) -> bool:
+    _KEEP = object()
+
+    def _change(self, *, algorithm=_KEEP, compare=_KEEP, heuristic=_KEEP,
+                connectivity=_KEEP) -> bool:
+        keep = GridStepper._KEEP
+        algorithm = self.algorithm if algorithm is keep else self._check_algorithm(algorithm)
+        if compare is keep:
+            compare = self.compare
+        elif compare is not None:
+            compare = self._check_algorithm(compare, "comparison")
+        heuristic = self.heuristic if heuristic is keep else self._check_heuristic(heuristic)
         grid = self.grid
-        if connectivity is not None and connectivity != grid.connectivity:
-            grid = grid.with_connectivity(connectivity)
-        self._set_problem(grid, algorithm or self.algorithm, heuristic or self.heuristic,
-                          self.compare if compare is False else compare)
+        if connectivity is not keep:
+            connectivity = self._check_connectivity(connectivity)
+            if connectivity != grid.connectivity:
+                grid = grid.with_connectivity(connectivity)
+        self._set_problem(grid, algorithm, heuristic, compare)
         return True
 
     def set_algorithm(self, algorithm: str, compare=False) -> None:
-        """Choose the algorithm (and the comparison; ``None`` removes it)."""
-        self.controls.run(self._change, algorithm=algorithm, compare=compare)
+        """Choose the algorithm (and the comparison: a name; ``None`` removes it, ``False`` keeps it)."""
+        keep = GridStepper._KEEP
+        self.controls.run(self._change, algorithm=algorithm,
+                          compare=keep if compare is False else compare)
+
+    def set_compare(self, compare) -> None:
+        """Choose the algorithm drawn beside the first (``None``: none)."""
+        self.controls.run(self._change, compare=compare)
 
     def set_heuristic(self, heuristic: str) -> None:
-        """Choose A*'s heuristic (a grid heuristic name)."""
+        """Choose A*'s heuristic: one of :data:`lecturekit.grids.HEURISTICS`.
+
+        A bad name shows its message and the widget keeps the heuristic (and
+        the run) it showed.
+        """
         self.controls.run(self._change, heuristic=heuristic)
 
     def set_connectivity(self, connectivity: int) -> None:
@@ -871,6 +967,13 @@ class GridStepper(StepperBase):
     def _apply_map(self, text: str) -> None:
         from lecturekit.grids import GridMap
 
+        if not isinstance(text, str):
+            raise InvalidInputError(
+                f"the map must be text (rows of '#', '.', 'S', 'G'), got {shown(text)}")
+        if len(text) > _MAX_MAP_CHARS:
+            raise InvalidInputError(
+                f"the map has {len(text)} characters; the widget takes at most {_MAX_MAP_CHARS} "
+                "(a map that large could not be drawn cell by cell)")
         grid = GridMap.from_text(text, self.grid.connectivity)
         if grid.start is None or grid.goal is None:
             missing = " and ".join(ch for ch, c in (("S", grid.start), ("G", grid.goal)) if c is None)
@@ -878,8 +981,25 @@ class GridStepper(StepperBase):
                 f"the map has no {missing}; mark the start cell S and the goal cell G")
         self._set_problem(grid, self.algorithm, self.heuristic, self.compare)
 
-    def _cell_input(self) -> tuple[int, int]:
-        return (int(self.row_input.value), int(self.col_input.value))
+    def _cell_arg(self, cell, role: str) -> tuple[int, int]:
+        """``cell`` as ``(row, col)`` of this grid (whole numbers), or the library's error."""
+        rows, cols = self.grid.shape
+        ok = isinstance(cell, (tuple, list, np.ndarray)) and len(cell) == 2
+        if ok:
+            try:
+                row = whole_number("row", cell[0], 0, rows - 1)
+                col = whole_number("col", cell[1], 0, cols - 1)
+            except InvalidInputError:
+                ok = False
+        if not ok:
+            raise NodeNotFoundError(
+                f"{role} {shown(cell if not isinstance(cell, np.ndarray) else cell.tolist())} is "
+                f"not a cell of this {rows}x{cols} grid; give (row, col) with 0 <= row < {rows} "
+                f"and 0 <= col < {cols}")
+        return (row, col)
+
+    def _cell_input(self) -> tuple:
+        return (self.row_input.value, self.col_input.value)
 
     def _with(self, occupancy=None, start=None, goal=None):
         from lecturekit.grids import GridMap
@@ -893,9 +1013,7 @@ class GridStepper(StepperBase):
         self.controls.run(self._toggle_wall, cell)
 
     def _toggle_wall(self, cell) -> None:
-        if not self.grid.in_bounds(cell):
-            self.grid.require_free(cell, "cell")  # raises the library's message
-        cell = (int(cell[0]), int(cell[1]))
+        cell = self._cell_arg(cell, "cell")
         if cell in (self.start, self.goal):
             role = "start" if cell == self.start else "goal"
             raise BlockedCellError(
@@ -906,24 +1024,33 @@ class GridStepper(StepperBase):
 
     def set_start(self, cell) -> None:
         """Move the start to ``cell`` (a free cell)."""
-        self.controls.run(lambda: self._set_problem(self._with(start=tuple(cell)), self.algorithm,
-                                                    self.heuristic, self.compare))
+        self.controls.run(lambda: self._set_problem(self._with(start=self._cell_arg(cell, "start")),
+                                                    self.algorithm, self.heuristic, self.compare))
 
     def set_goal(self, cell) -> None:
         """Move the goal to ``cell`` (a free cell)."""
-        self.controls.run(lambda: self._set_problem(self._with(goal=tuple(cell)), self.algorithm,
-                                                    self.heuristic, self.compare))
+        self.controls.run(lambda: self._set_problem(self._with(goal=self._cell_arg(cell, "goal")),
+                                                    self.algorithm, self.heuristic, self.compare))
 
     # ---------------------------------------------------------------- reading
     @property
     def result(self):
         return self.results[0]
 
+    def _panel_arg(self, panel) -> int:
+        last = len(self.results) - 1
+        what = "0 (the algorithm) or 1 (the comparison)" if last else "0 (there is no comparison)"
+        if isinstance(panel, (bool, np.bool_)) or panel not in range(last + 1):
+            raise InvalidInputError(f"panel {shown(panel)} is not a panel of this widget; use {what}")
+        return int(panel)
+
     def panel_step(self, panel: int = 0) -> int:
         """The step panel ``panel`` shows (it stops at its own last step)."""
+        panel = self._panel_arg(panel)
         return min(self.step, self.results[panel].trace.n_steps)
 
     def state(self, panel: int = 0):
+        panel = self._panel_arg(panel)
         return self.panels[panel].states(self.panel_step(panel))
 
     def _final_path(self, panel: int, state) -> list:
@@ -937,14 +1064,13 @@ class GridStepper(StepperBase):
         return self.sentence_at(0)
 
     def sentence_at(self, panel: int = 0) -> str:
+        panel = self._panel_arg(panel)
         return self.results[panel].trace.sentence(self.panel_step(panel))
 
     def node_status(self, cell, panel: int = 0) -> str:
         """``"wall"``, ``"unvisited"``, ``"open"``, ``"closed"``, ``"current"`` or ``"path"``."""
-        cell = tuple(cell)
-        if not self.grid.in_bounds(cell):
-            raise NodeNotFoundError(f"cell {cell!r} is not a cell of this "
-                                    f"{self.grid.shape[0]}x{self.grid.shape[1]} grid")
+        cell = self._cell_arg(cell, "cell")
+        panel = self._panel_arg(panel)
         if self.grid.occupancy[cell]:
             return "wall"
         st = self.state(panel)
@@ -953,6 +1079,7 @@ class GridStepper(StepperBase):
     cell_status = node_status
 
     def counters_at(self, panel: int = 0) -> dict:
+        panel = self._panel_arg(panel)
         r = self.results[panel]
         k = self.panel_step(panel)
         st = self.state(panel)
@@ -1037,8 +1164,16 @@ def _planner_name(planner) -> str:
     key = planner.lower().strip() if isinstance(planner, str) else None
     if key not in _PLANNERS:
         raise InvalidInputError(
-            f"unknown planner {planner!r}; use 'dstar' (Stentz's D*) or 'dstarlite' (D* Lite)")
+            f"unknown planner {shown(planner)}; use 'dstar' (Stentz's D*) or 'dstarlite' (D* Lite)")
     return _PLANNERS[key]
+
+
+def _check_scenario(scenario) -> None:
+    for attr in ("grid", "start", "goal", "discoveries", "true_grid"):
+        if not hasattr(scenario, attr):
+            raise InvalidInputError(
+                f"ReplanStepper needs a scenario with grid, start, goal and discoveries "
+                f"(e.g. examples.dstar_grid()), got {type(scenario).__name__}")
 
 
 def drive(scenario, planner: str = "dstar_lite"):
@@ -1066,6 +1201,7 @@ def drive(scenario, planner: str = "dstar_lite"):
     from lecturekit.search.dstar import DStar, DStarLite
 
     name = _planner_name(planner)
+    _check_scenario(scenario)
     cls = DStar if name == "dstar" else DStarLite
     true = scenario.true_grid()
     p = cls(scenario.grid, scenario.start, scenario.goal, trace=True)
@@ -1155,14 +1291,12 @@ class ReplanStepper(StepperBase):
     def __init__(self, scenario, planner="dstarlite", *, show_values: bool = False,
                  step: int = 0, fig_width: float = 4.8, dpi: int = 90,
                  interval: int = 500) -> None:
-        for attr in ("grid", "start", "goal", "discoveries"):
-            if not hasattr(scenario, attr):
-                raise InvalidInputError(
-                    f"ReplanStepper needs a scenario with grid, start, goal and discoveries "
-                    f"(e.g. examples.dstar_grid()), got {type(scenario).__name__}")
+        _check_scenario(scenario)
+        show_values = boolean("show_values", show_values)
         self.scenario = scenario
         self.true_grid = scenario.true_grid()
-        self.fig_width, self.dpi = fig_width, dpi
+        self.fig_width = positive("fig_width", fig_width, "inches", "e.g. fig_width=4.8")
+        self.dpi = dpi
         name = _planner_name(planner)
         self.planner_dropdown = widgets.Dropdown(options=[("D* Lite", "dstar_lite"), ("D*", "dstar")],
                                                  value=name, description="planner",
@@ -1181,9 +1315,9 @@ class ReplanStepper(StepperBase):
         self._quiet = False
         self.figure = None
         self._setup(name)
-        self.planner_dropdown.observe(
-            lambda c: None if self._quiet else self.controls.run(self._setup, c["new"]), "value")
-        self.values_checkbox.observe(lambda _c: self.controls.run(self._render, self.step), "value")
+        cb = self.controls.callback  # controls never raise: a bad value is shown (see _controls)
+        self.planner_dropdown.observe(cb(self._planner_chosen), "value")
+        self.values_checkbox.observe(cb(lambda _c: self._render(self.step)), "value")
         side = widgets.VBox([self.counters_html, self.open_html],
                             layout=widgets.Layout(margin="0 0 0 10px", min_width="260px"))
         top = widgets.HBox([self.image, side], layout=widgets.Layout(flex_flow="row wrap"))
@@ -1191,8 +1325,8 @@ class ReplanStepper(StepperBase):
                           widgets.HBox([self.planner_dropdown, self.values_checkbox]),
                           top, self.sentence_html, self.controls])
         self.add_class("lk-replan-stepper")
-        if step:
-            self.go(step)
+        if step:  # a bad first step is the notebook author's: it raises
+            self.go(whole_number("step", step, 0, self.n_steps))
 
     # ---------------------------------------------------------------- the run
     def _setup(self, name: str) -> None:
@@ -1247,7 +1381,29 @@ class ReplanStepper(StepperBase):
 
     def set_planner(self, planner) -> None:
         """Run the scenario again with ``"dstar"`` or ``"dstarlite"``."""
-        self.controls.run(self._setup, planner)
+        self.controls.run(self._change_planner, planner)
+
+    def _change_planner(self, planner) -> None:
+        name = _planner_name(planner)  # a bad name raises before anything changes
+        old = self.algorithm
+        try:
+            self._setup(name)
+        except BaseException:
+            self._setup(old)
+            raise
+
+    def _planner_chosen(self, change) -> None:
+        if self._quiet:
+            return
+        try:
+            self._change_planner(change["new"])
+        except BaseException:
+            self._quiet = True
+            try:
+                self.planner_dropdown.value = self.algorithm
+            finally:
+                self._quiet = False
+            raise
 
     # ---------------------------------------------------------------- reading
     @property
@@ -1268,6 +1424,8 @@ class ReplanStepper(StepperBase):
         return self.counters_at(self.step)
 
     def counters_at(self, k: int) -> dict:
+        """The counters at step ``k`` (0 to ``n_steps``); see :attr:`counters`."""
+        k = self._step_arg(k)
         call = self._call_of[k]
         info = self.calls[call]
         total = sum(c["expansions"] for c in self.calls[:call]) + self._exp_of[k]
@@ -1281,10 +1439,18 @@ class ReplanStepper(StepperBase):
         """``"wall"``, ``"unknown"`` (an obstacle not sensed yet), ``"touched"``, ``"open"``,
         ``"current"``, ``"path"``, ``"robot"``, ``"free"`` at the step shown."""
         grid = self.scenario.grid
-        cell = tuple(cell)
-        if not grid.in_bounds(cell):
+        rows, cols = grid.shape
+        ok = isinstance(cell, (tuple, list, np.ndarray)) and len(cell) == 2
+        if ok:
+            try:
+                cell = (whole_number("row", cell[0], 0, rows - 1),
+                        whole_number("col", cell[1], 0, cols - 1))
+            except InvalidInputError:
+                ok = False
+        if not ok:
             raise NodeNotFoundError(
-                f"cell {cell!r} is not a cell of this {grid.shape[0]}x{grid.shape[1]} grid")
+                f"cell {shown(cell)} is not a cell of this {rows}x{cols} grid; give (row, col) "
+                f"with 0 <= row < {rows} and 0 <= col < {cols}")
         st = self.state
         if cell == st.robot:
             return "robot"

@@ -11,7 +11,11 @@ the figure to PNG bytes for an :class:`ipywidgets.Image`. The images and
 tables are plain widget values, so a notebook saved with its widget state
 shows them without a kernel. A bad value typed by a student shows the
 library's message in the error area (class ``lk-error``), never a traceback,
-and the widget keeps working.
+and the widget keeps working (the rule of :mod:`lecturekit.widgets._controls`:
+``apply``, ``apply_via``, ``go`` and ``set_time`` are actions, the sliders,
+boxes and buttons call them through the message area's callbacks).  Values
+the library accepts but no plot can show are refused with their range:
+:data:`LIMITS` (e.g. a duration of 1e120 s or 1e-200 s).
 
 Every computation is the library's: the widgets call
 :func:`~lecturekit.trajectory.cubic`, :func:`~lecturekit.trajectory.quintic`,
@@ -22,15 +26,16 @@ Every computation is the library's: the widgets call
 from __future__ import annotations
 
 import html
-import re
+import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 import ipywidgets as widgets
 import numpy as np
 
+from lecturekit._validate import integer, is_real, shown
 from lecturekit.arm import TwoLinkArm
-from lecturekit.errors import InvalidInputError, LecturekitError
+from lecturekit.errors import InvalidInputError
 from lecturekit.plotting.trajectory import plot_arm, plot_trajectory
 from lecturekit.trajectory import (
     MODES,
@@ -41,10 +46,11 @@ from lecturekit.trajectory import (
     quintic,
     via_points,
 )
-from lecturekit.widgets._controls import PngFigure, error_html
+from lecturekit.widgets._controls import HasMessages, MessageArea, PngFigure, whole_number
+from lecturekit.widgets._entries import LIMITS, MAX_VIA_POINTS, check_limit, check_via, parse_numbers
 
 __all__ = ["TrajectoryExplorer", "ArmAnimator", "parse_numbers", "DEFAULT_POINTS",
-           "DEFAULT_TIMES"]
+           "DEFAULT_TIMES", "LIMITS", "MAX_VIA_POINTS"]
 
 KINDS = ("cubic", "quintic")
 
@@ -54,55 +60,6 @@ KINDS = ("cubic", "quintic")
 DEFAULT_POINTS = {"P1": (1.5, 0.5), "P3": (0.6, 1.4), "P2": (-0.5, 1.5)}
 #: When the default scene reaches each point, in seconds.
 DEFAULT_TIMES = (0.0, 2.0, 4.0)
-
-_NUMBER = re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)([eE][+-]?\d+)?")
-
-
-def parse_numbers(text: str, name: str) -> list[float]:
-    """Numbers from a comma- (or space-) separated text box.
-
-    Parameters
-    ----------
-    text : str
-        E.g. ``"20, 50, 68"``.
-    name : str
-        What the numbers are, for the message (``"angles"``, ``"times"``).
-
-    Returns
-    -------
-    list of float
-
-    Raises
-    ------
-    InvalidInputError
-        An entry that is not a number, or no numbers at all.
-
-    Examples
-    --------
-    >>> parse_numbers("20, 50, 68", "angles")
-    [20.0, 50.0, 68.0]
-    >>> parse_numbers("0 2 4.5", "times")
-    [0.0, 2.0, 4.5]
-    >>> parse_numbers("20, x", "angles")
-    Traceback (most recent call last):
-    ...
-    lecturekit.errors.InvalidInputError: angles: 'x' (entry 2) is not a number; ...
-    """
-    if not isinstance(text, str):
-        raise InvalidInputError(f"{name} must be text such as '20, 50, 68', got {text!r}")
-    parts = [p for p in re.split(r"[,;\s]+", text.strip()) if p]
-    if not parts:
-        raise InvalidInputError(
-            f"{name} is empty; type numbers separated by commas, e.g. '20, 50, 68'")
-    numbers = []
-    for index, part in enumerate(parts, start=1):
-        if not _NUMBER.fullmatch(part):
-            raise InvalidInputError(
-                f"{name}: {part!r} (entry {index}) is not a number; "
-                "type numbers separated by commas, e.g. '20, 50, 68'")
-        numbers.append(float(part))
-    return numbers
-
 
 def _peaks_html(traj: Trajectory) -> str:
     velocity, acceleration = traj.peak_velocity, traj.peak_acceleration
@@ -163,7 +120,7 @@ class _Trajectories:
         self.traj = traj
 
 
-class TrajectoryExplorer(widgets.VBox):
+class TrajectoryExplorer(HasMessages, widgets.VBox):
     """Change a joint move and watch θ, θ̇, θ̈ and the coefficients follow.
 
     Sliders (each with a text box for exact values) set θ0, θf and tf; boxes
@@ -195,7 +152,13 @@ class TrajectoryExplorer(widgets.VBox):
     coefficients : ipywidgets.HTML
         The formula, the coefficient table and the peaks of :attr:`traj`.
     error : ipywidgets.HTML
-        The message of the last bad value ('' after a good one).
+        The message of the last bad value ('' after a good one): the area of
+        :attr:`messages`.
+    error_message : str
+        Its text.
+    messages : MessageArea
+        ``raise_errors = True`` makes ``apply``/``apply_via`` raise a bad value's
+        error as well as show it (the controls never raise).
     via_angles, via_times : ipywidgets.Text
     via_mode : ipywidgets.Dropdown
     via_apply : ipywidgets.Button
@@ -215,15 +178,20 @@ class TrajectoryExplorer(widgets.VBox):
     'tf must be > 0 seconds, got 0.0; give the duration of the move in seconds'
     >>> ex.tf_slider.value, ex.traj.duration
     (2.0, 2.0)
+    >>> ex.tf_text.value = 1e120
+    >>> ex.error_message.split(";")[0]
+    'tf = 1e+120 s is out of range: the explorer plots a duration from 0.001 to 10000 s'
     """
 
     def __init__(self, theta0: float = 20, thetaf: float = 68, tf: float = 4, v0: float = 0,
                  vf: float = 0, kind: str = "cubic") -> None:
-        traj = self._build(kind, theta0, thetaf, tf, v0, vf)  # bad arguments raise here
+        # bad arguments are the notebook author's: they raise here
+        traj = self._build(kind, theta0, thetaf, tf, v0, vf)
         self._values = dict(theta0=traj.theta0, thetaf=traj.thetaf, tf=traj.duration,
                             v0=traj.v0, vf=traj.vf, kind=kind)
         self._quiet = False
-        self.error_message = ""
+        self.messages = MessageArea()
+        cb = self.messages.callback
 
         def slider(name, label, low, high, step, css):
             value = self._values[name]
@@ -233,8 +201,8 @@ class TrajectoryExplorer(widgets.VBox):
             t = widgets.FloatText(value=value, step=step, layout=widgets.Layout(width="90px"))
             s.add_class(css)
             t.add_class(f"{css}-text")
-            s.observe(lambda change: self._slider_moved(name, change["new"]), names="value")
-            t.observe(lambda change: self._text_typed(name, change["new"]), names="value")
+            s.observe(cb(lambda change: self._slider_moved(name, change["new"])), names="value")
+            t.observe(cb(lambda change: self._text_typed(name, change["new"])), names="value")
             row = widgets.HBox([s, t])
             row.add_class(f"{css}-row")
             return s, t, row
@@ -251,12 +219,12 @@ class TrajectoryExplorer(widgets.VBox):
         self.v0_text.add_class("lk-v0")
         self.vf_text.add_class("lk-vf")
         for name, box in (("v0", self.v0_text), ("vf", self.vf_text)):
-            box.observe(lambda change, name=name: self._text_typed(name, change["new"]),
+            box.observe(cb(lambda change, name=name: self._text_typed(name, change["new"])),
                         names="value")
         self.kind_toggle = widgets.ToggleButtons(options=list(KINDS), value=kind,
                                                  description="polynomial")
         self.kind_toggle.add_class("lk-kind")
-        self.kind_toggle.observe(lambda change: self._slider_moved("kind", change["new"]),
+        self.kind_toggle.observe(cb(lambda change: self._slider_moved("kind", change["new"])),
                                  names="value")
 
         self._figure = _Trajectories(traj, figsize=(5.6, 5.0), dpi=80)
@@ -264,8 +232,7 @@ class TrajectoryExplorer(widgets.VBox):
         self.plot.add_class("lk-trajectory-plot")
         self.coefficients = widgets.HTML()
         self.coefficients.add_class("lk-coefficients")
-        self.error = widgets.HTML("")
-        self.error.add_class("lk-error")
+        self.error = self.messages.html
 
         self.via_angles = widgets.Text(value="20, 50, 68", description="angles (deg)",
                                        continuous_update=False)
@@ -281,8 +248,8 @@ class TrajectoryExplorer(widgets.VBox):
         self.via_mode.add_class("lk-via-mode")
         self.via_apply.add_class("lk-via-apply")
         self.via_table.add_class("lk-via-table")
-        self.via_apply.on_click(lambda _button: self.apply_via())
-        self.via_mode.observe(self._mode_changed, names="value")
+        self.via_apply.on_click(cb(lambda _button: self._apply_via()))
+        self.via_mode.observe(cb(self._mode_changed), names="value")
         via_box = widgets.VBox([
             widgets.HTML("<b>Via points</b> — type angles and times, pick a mode, "
                          "press apply"),
@@ -303,8 +270,11 @@ class TrajectoryExplorer(widgets.VBox):
     # ------------------------------------------------------------------ model
     @staticmethod
     def _build(kind, theta0, thetaf, tf, v0, vf) -> Trajectory:
-        if kind not in KINDS:
-            raise InvalidInputError(f"unknown kind {kind!r}; choose 'cubic' or 'quintic'")
+        if not isinstance(kind, str) or kind not in KINDS:
+            raise InvalidInputError(f"unknown kind {shown(kind)}; choose 'cubic' or 'quintic'")
+        for name, value in (("theta0", theta0), ("thetaf", thetaf), ("tf", tf), ("v0", v0),
+                            ("vf", vf)):
+            check_limit(name, value)
         make = cubic if kind == "cubic" else quintic
         return make(theta0, thetaf, tf, v0=v0, vf=vf)
 
@@ -322,7 +292,8 @@ class TrajectoryExplorer(widgets.VBox):
         """Set some of theta0, thetaf, tf, v0, vf, kind and show the new move.
 
         A bad value leaves everything as it was and shows the library's
-        message in the error area. Returns True when the move was shown.
+        message in the error area (with ``raise_errors`` it raises too).
+        Returns True when the move was shown.
 
         Examples
         --------
@@ -332,26 +303,40 @@ class TrajectoryExplorer(widgets.VBox):
         >>> ex.apply(thetaf=50), ex.error_message
         (True, '')
         """
-        unknown = set(values) - set(self._values)
+        return self.messages.run(self._apply, values) is True
+
+    def _apply(self, values: Mapping[str, Any]) -> bool:
+        unknown = [k for k in values if k not in self._values]
         if unknown:
-            return self._fail(InvalidInputError(
-                f"unknown setting {sorted(unknown)[0]!r}; use theta0, thetaf, tf, v0, vf or kind"))
+            raise InvalidInputError(
+                f"unknown setting {shown(unknown[0])}; use theta0, thetaf, tf, v0, vf or kind")
         wanted = {**self._values, **values}
-        try:
-            traj = self._build(wanted["kind"], *(wanted[k] for k in ("theta0", "thetaf", "tf",
-                                                                       "v0", "vf")))
-        except LecturekitError as exc:
-            return self._fail(exc)
-        self._values = wanted
-        self._sync_controls()
-        self._show(traj)
+        traj = self._build(wanted["kind"], *(wanted[k] for k in ("theta0", "thetaf", "tf",
+                                                                  "v0", "vf")))
+        wanted = dict(theta0=traj.theta0, thetaf=traj.thetaf, tf=traj.duration, v0=traj.v0,
+                      vf=traj.vf, kind=wanted["kind"])
+        self._switch(traj, wanted)
         return True
+
+    def _switch(self, traj: Trajectory, values: dict) -> None:
+        """Show ``traj`` with the settings ``values``; if that fails, what was shown stays."""
+        old_traj, old_values, old_table = self.traj, self._values, self.via_table.value
+        try:
+            self._values = values
+            self._sync_controls()
+            self._show(traj)
+        except BaseException:
+            self._values = old_values
+            self._sync_controls()
+            self.via_table.value = old_table
+            self._show(old_traj)
+            raise
 
     def apply_via(self) -> bool:
         """Plan via points from the editor's angles, times and mode, and show them.
 
         Returns True when the trajectory was shown; a bad entry shows its
-        message in the error area instead.
+        message in the error area instead (with ``raise_errors`` it raises too).
 
         Examples
         --------
@@ -363,30 +348,45 @@ class TrajectoryExplorer(widgets.VBox):
         >>> ex.apply_via(), ex.error_message.split(";")[0]
         (False, 'angles has 3 values but times has 2')
         """
+        return self.messages.run(self._apply_via) is True
+
+    def _apply_via(self) -> bool:
+        angles = parse_numbers(self.via_angles.value, "angles")
+        times = parse_numbers(self.via_times.value, "times")
+        check_via(angles, times)
+        traj = via_points(angles, times, mode=self.via_mode.value)
+        table = traj.coefficient_table()._repr_html_()
+        old_table = self.via_table.value
+        self.via_table.value = table
         try:
-            angles = parse_numbers(self.via_angles.value, "angles")
-            times = parse_numbers(self.via_times.value, "times")
-            traj = via_points(angles, times, mode=self.via_mode.value)
-        except LecturekitError as exc:
-            return self._fail(exc)
-        self.via_table.value = traj.coefficient_table()._repr_html_()
-        self._show(traj)
+            self._switch(traj, self._values)
+        except BaseException:
+            self.via_table.value = old_table
+            raise
         return True
 
     # -------------------------------------------------------------- callbacks
     def _slider_moved(self, name: str, value: float) -> None:
-        if not self._quiet:
-            self.apply(**{name: value})
+        if self._quiet:
+            return
+        try:
+            self._apply({name: value})
+        except BaseException:
+            self._sync_controls()  # the slider shows the value in use again
+            raise
 
     def _text_typed(self, name: str, value: float) -> None:
         if self._quiet:
             return
-        if not self.apply(**{name: value}):
+        try:
+            self._apply({name: value})
+        except BaseException:
             self._sync_controls()  # the box shows the value in use again
+            raise
 
     def _mode_changed(self, _change) -> None:
         if hasattr(self.traj, "segments"):
-            self.apply_via()
+            self._apply_via()
 
     def _sync_controls(self) -> None:
         """Make every slider and box show :attr:`values` without re-triggering updates."""
@@ -407,14 +407,7 @@ class TrajectoryExplorer(widgets.VBox):
         finally:
             self._quiet = False
 
-    def _fail(self, exc: Exception) -> bool:
-        self.error_message = str(exc)
-        self.error.value = error_html(self.error_message)
-        return False
-
     def _show(self, traj: Trajectory) -> None:
-        self.error_message = ""
-        self.error.value = ""
         self._figure.update(traj)
         title = _title(traj)
         self._figure.title.set_text(title)
@@ -429,7 +422,7 @@ class TrajectoryExplorer(widgets.VBox):
         )
 
 
-class ArmAnimator(widgets.VBox):
+class ArmAnimator(HasMessages, widgets.VBox):
     """One time cursor over a two-link arm's joint plots and the arm itself.
 
     A time slider (class ``lk-time``) and a play button drive a vertical line
@@ -471,6 +464,9 @@ class ArmAnimator(widgets.VBox):
     label : ipywidgets.HTML
         "t = … s" and both joint angles.
     error : ipywidgets.HTML
+        The area of :attr:`messages`: ``go``, ``next``, ``prev`` and
+        ``set_time`` show a bad value's message there (with ``raise_errors``
+        they raise it too; the slider and buttons never raise).
 
     Examples
     --------
@@ -480,6 +476,8 @@ class ArmAnimator(widgets.VBox):
     >>> anim.slider.value = 4
     >>> anim.t, anim.joint_artists.cursor[0].get_xdata()
     (2.0, [2.0, 2.0])
+    >>> anim.go("x"); anim.index, anim.error_message
+    (4, "frame 'x' is not a whole number; give 0 to 8")
     """
 
     def __init__(self, arm: TwoLinkArm | None = None, traj: Any = None,
@@ -488,7 +486,12 @@ class ArmAnimator(widgets.VBox):
         arm = TwoLinkArm(1.0, 1.0) if arm is None else arm
         if not isinstance(arm, TwoLinkArm):
             raise InvalidInputError(
-                f"arm must be a TwoLinkArm, got {arm!r}; make one with TwoLinkArm(l1, l2)")
+                f"arm must be a TwoLinkArm, got {shown(arm)}; make one with TwoLinkArm(l1, l2)")
+        if points is not None and not isinstance(points, Mapping):
+            raise InvalidInputError(
+                f"points must be a dict {{label: (x, y)}}, got {shown(points)}; "
+                "e.g. points={'P1': (1.5, 0.5)}")
+        interval = integer("interval", interval, "give milliseconds per frame, e.g. 100", minimum=1)
         if traj is None:
             points = dict(DEFAULT_POINTS if points is None else points)
             count = len(points)
@@ -499,13 +502,14 @@ class ArmAnimator(widgets.VBox):
         whole = isinstance(frames, (int, np.integer)) and not isinstance(frames, bool)
         if not whole or not 2 <= frames <= 401:
             raise InvalidInputError(
-                f"frames must be a whole number from 2 to 401, got {frames!r}; e.g. 41")
+                f"frames must be a whole number from 2 to 401, got {shown(frames)}; e.g. 41")
         self.arm, self.traj = arm, traj
         self.points = dict(points or {})
         self.times = np.linspace(traj.t0, traj.tf, int(frames))
         self._angles = traj.position(self.times)
         self._tips = arm.joints(self._angles[:, 0], self._angles[:, 1])[:, 2, :]
-        self.error_message = ""
+        self.messages = MessageArea()
+        cb = self.messages.callback
 
         cache = int(frames) + 1
         self._joints = _Trajectories(traj, figsize=(5.0, 4.6), dpi=80, cursor=traj.t0,
@@ -533,17 +537,17 @@ class ArmAnimator(widgets.VBox):
         self.next_button = widgets.Button(description="next ▶", layout=widgets.Layout(width="auto"))
         self.prev_button.add_class("lk-prev")
         self.next_button.add_class("lk-next")
-        self.prev_button.on_click(lambda _b: self.go(self.slider.value - 1))
-        self.next_button.on_click(lambda _b: self.go(self.slider.value + 1))
+        self.prev_button.on_click(cb(lambda _b: self.prev()))
+        self.next_button.on_click(cb(lambda _b: self.next()))
         self.label = widgets.HTML()
         self.label.add_class("lk-time-label")
-        self.error = widgets.HTML("")
-        self.error.add_class("lk-error")
+        self.error = self.messages.html
         self.arm_plot = widgets.Image(format="png", layout=widgets.Layout(max_width="100%"))
         self.arm_plot.add_class("lk-arm-plot")
         self.joint_plot = widgets.Image(format="png", layout=widgets.Layout(max_width="100%"))
         self.joint_plot.add_class("lk-joint-plot")
-        self.slider.observe(lambda change: self._show(int(change["new"])), names="value")
+        self._quiet = False
+        self.slider.observe(cb(self._slider_moved), names="value")
 
         controls = widgets.HBox([self.play, self.prev_button, self.slider, self.next_button,
                                  self.label], layout=widgets.Layout(flex_flow="row wrap",
@@ -566,9 +570,35 @@ class ArmAnimator(widgets.VBox):
         return float(self.times[self.index])
 
     def go(self, index: int) -> None:
-        """Show frame ``index`` (0 to ``len(times) - 1``; outside: nothing happens)."""
-        if 0 <= index < len(self.times):
-            self.slider.value = int(index)
+        """Show frame ``index`` (0 to ``len(times) - 1``); a bad index shows its message."""
+        self.messages.run(self._go, index)
+
+    def _go(self, index) -> None:
+        index = whole_number("frame", index, 0, len(self.times) - 1)
+        if index != self.index:
+            self.slider.value = index  # -> _slider_moved draws it (or puts the slider back)
+
+    def _slider_moved(self, change) -> None:
+        if self._quiet:
+            return
+        try:
+            self._show(int(change["new"]))
+        except BaseException:
+            self._quiet = True  # the frame could not be drawn: back to the one shown
+            try:
+                self.slider.value = change["old"]
+            finally:
+                self._quiet = False
+            raise
+
+    def next(self) -> None:
+        """One frame forward (nothing at the last frame)."""
+        self.messages.run(lambda: self._go(self.index + 1) if self.index < len(self.times) - 1
+                          else None)
+
+    def prev(self) -> None:
+        """One frame back (nothing at frame 0)."""
+        self.messages.run(lambda: self._go(self.index - 1) if self.index > 0 else None)
 
     def set_time(self, t: float) -> bool:
         """Show the frame nearest to ``t`` seconds; a time outside the move shows a message.
@@ -581,19 +611,22 @@ class ArmAnimator(widgets.VBox):
         >>> anim.set_time(9), anim.error_message.split(";")[0]
         (False, 't = 9.0 s is outside the move [0, 4] s')
         """
+        return self.messages.run(self._set_time, t) is True
+
+    def _set_time(self, t) -> bool:
+        start, end = _fmt(self.times[0]), _fmt(self.times[-1])
+        if not is_real(t):
+            raise InvalidInputError(
+                f"t = {shown(t)} is not a number; give a time in seconds from {start} to {end}")
         try:
             value = float(t)
-        except (TypeError, ValueError):
-            value = float("nan")
+        except OverflowError:
+            value = math.inf if t > 0 else -math.inf
         if not np.isfinite(value) or not self.times[0] - 1e-9 <= value <= self.times[-1] + 1e-9:
-            self.error_message = (
-                f"t = {value!r} s is outside the move [{_fmt(self.times[0])}, "
-                f"{_fmt(self.times[-1])}] s; give a time between the start and the end")
-            self.error.value = error_html(self.error_message)
-            return False
-        self.go(int(np.argmin(np.abs(self.times - value))))
-        self.error_message = ""
-        self.error.value = ""
+            raise InvalidInputError(
+                f"t = {value!r} s is outside the move [{start}, {end}] s; give a time between "
+                "the start and the end")
+        self._go(int(np.argmin(np.abs(self.times - value))))
         return True
 
     # ---------------------------------------------------------------- drawing
