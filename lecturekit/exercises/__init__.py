@@ -14,6 +14,9 @@ answered yet" to an untouched exercise, and never shows the answer.
 - :mod:`lecturekit.exercises.safety`: :func:`call_with_limit` runs a student's
   function under a time limit and turns an exception, ``exit()`` or an endless
   loop into a :class:`StudentCodeError` that names the student's line.
+- :mod:`lecturekit.exercises.student_code`: a student's own BFS, DFS, Dijkstra
+  and A* checked step by step by legality (:func:`check_search`), and their
+  own cubic (:func:`check_cubic`).
 
 No checker raises because of an answer (``10**400``, ``nan``, a function that
 never returns): it answers with feedback.  A bad *exercise* argument (a row
@@ -22,5 +25,7 @@ the table does not have) is the notebook author's and raises a lecturekit error.
 
 from lecturekit.exercises.base import Feedback, is_unanswered
 from lecturekit.exercises.safety import StudentCodeError, call_with_limit
+from lecturekit.exercises.student_code import CodeFeedback, check_cubic, check_search
 
-__all__ = ["Feedback", "is_unanswered", "call_with_limit", "StudentCodeError"]
+__all__ = ["Feedback", "is_unanswered", "call_with_limit", "StudentCodeError", "check_search",
+           "check_cubic", "CodeFeedback"]
