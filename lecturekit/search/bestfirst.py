@@ -68,9 +68,10 @@ def best_first(query, rec=None):
         moves = query.moves(u)
         if rec:
             rec.expand(u, moves)
+        g_u = g[u]
         for d, cost in moves:
             v = u + d  # (a move is an offset from u's number: see MoveTable)
-            g_new = g[u] + cost
+            g_new = g_u + cost
             g_old = g.get(v, INF)
             if g_new < g_old * BETTER:  # a better way to v: record it, (re)insert v in OPEN
                 g[v] = g_new
