@@ -41,6 +41,7 @@ def best_first(query, rec=None):
     each step.  Returns ``(found, g, parent, expanded)``.
     """
     start, goal, h = query.start, query.goal, query.h
+    table = query.table  # the moves out of number u: table.moves[table.kind[u]] (see MoveTable)
     g = {start: 0.0}
     parent = {start: None}
     closed = set()
@@ -65,7 +66,7 @@ def best_first(query, rec=None):
                 rec.expand(u)
             found = True
             break
-        moves = query.moves(u)
+        moves = table.moves[table.kind[u]]
         if rec:
             rec.expand(u, moves)
         g_u = g[u]

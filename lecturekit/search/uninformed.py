@@ -42,6 +42,7 @@ def uninformed(query, lifo: bool, rec=None):
     works them out the same way), so it keeps neither.
     """
     start, goal = query.start, query.goal
+    table = query.table  # the moves out of number u: table.moves[table.kind[u]] (see MoveTable)
     frontier = deque([start])
     take = frontier.pop if lifo else frontier.popleft  # DFS: the newest; BFS: the oldest
     parent = {start: None}
@@ -69,7 +70,7 @@ def uninformed(query, lifo: bool, rec=None):
                 rec.expand(u)
             found = True
             break
-        moves = query.moves(u)  # (the costs are not used)
+        moves = table.moves[table.kind[u]]  # (the costs are not used)
         if lifo:
             moves = moves[::-1]  # so that the first neighbour ends on top of the stack
         if rec:
