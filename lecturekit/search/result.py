@@ -119,11 +119,16 @@ class TreeSearchResult(SearchResult):
 
 
 class WavefrontResult(SearchResult):
-    """A wavefront result; ``numbers`` is the numbered grid (obstacles 1, the goal 2)."""
+    """A wavefront result; ``numbers`` is the numbered grid (obstacles 1, the goal 2).
 
-    def __init__(self, query: Query, path: list, cost: float, expanded: list, parent: dict,
-                 g: dict, numbers=None) -> None:
-        super().__init__(query, path, cost, expanded, parent, g)
+    Its ``parent`` and ``g`` hold the path walked downhill from the start.
+    """
+
+    def __init__(self, query: Query, path: list, expanded: list, parent: dict, numbers) -> None:
+        g = {path[0]: 0.0} if path else {}
+        for a, b in zip(path, path[1:]):
+            g[b] = g[a] + query.table.cost(a, b)
+        super().__init__(query, path, g[path[-1]] if path else math.inf, expanded, parent, g)
         self.numbers = numbers
 
 

@@ -18,7 +18,6 @@ never cross it.  Other costs are not looked at while searching; the result's
 
 from __future__ import annotations
 
-import math
 from collections import deque
 from dataclasses import replace
 
@@ -177,17 +176,13 @@ def wavefront(grid, start, goal, *, trace: bool = False):
     numbers = np.where(grid.occupancy, 1, 0).astype(int)
     for i, d in depth.items():
         numbers[grid.node(i)] = d + 2
-    # walk downhill from the start, adding up the cost of each move
+    # walk downhill from the start: each step to a neighbour one ring nearer the goal
     found = s in depth
     path = [s] if found else []
     back = {s: None}
-    g_path = {s: 0.0}
     while found and path[-1] != t:
         here = path[-1]
-        nxt, cost = next((here + d, c) for d, c in query.moves(here)
-                         if depth.get(here + d) == depth[here] - 1)
+        nxt = next(here + d for d, _ in query.moves(here) if depth.get(here + d) == depth[here] - 1)
         back[nxt] = here
-        g_path[nxt] = g_path[here] + cost
         path.append(nxt)
-    return WavefrontResult(replace(query, trace=wave.trace), path,
-                           g_path[t] if found else math.inf, expanded, back, g_path, numbers)
+    return WavefrontResult(replace(query, trace=wave.trace), path, expanded, back, numbers)
