@@ -3,9 +3,9 @@
 Run from the repository root, in a venv that has ``environment.txt`` and
 ``benchmarks/requirements.txt`` installed::
 
-    python benchmarks/run.py                      # 100, 300, 1000; all parts
+    python benchmarks/run.py                      # every map family; all parts
     python benchmarks/run.py --quick              # a tiny smoke run (seconds)
-    python benchmarks/run.py --sizes 300 --parts grid,trace --json out.json
+    python benchmarks/run.py --sizes 300 --families random25 --parts grid,trace
 
 Every path any planner returns is checked cell by cell (real moves, free
 cells, start and goal right) and for optimality (its cost equals lecturekit
@@ -34,11 +34,12 @@ from pathlib import Path
 import numpy as np
 from scenarios import (
     CLOCK,
+    FAMILIES,
     SQRT2,
     Scenario,
     WrongPath,
     fewest_moves,
-    make_scenario,
+    make_family,
     now,
     path_cost,
     require_equal,
@@ -50,7 +51,7 @@ from lecturekit import GridMap
 from lecturekit.search import astar, bfs, dijkstra
 
 HERE = Path(__file__).resolve().parent
-PARTS = ("grid", "trace", "replan", "widgets")
+PARTS = ("grid", "trace", "replay", "replan", "widgets")
 
 
 @dataclass
@@ -68,6 +69,7 @@ class Row:
     path: list = field(default_factory=list, repr=False)
     optimal: bool = True  # must the cost equal the optimum? (BFS: fewest moves instead)
     reset_s: float | None = None  # a per-query reset the planner needs (not in search_s)
+    family: str = "random25"  # the map family (scenarios.FAMILIES)
 
     @property
     def total_s(self) -> float | None:
@@ -157,9 +159,25 @@ def networkx_rows(sc: Scenario, conn: int, repeats: int) -> list[Row]:
     rows = [Row(sc.size, conn, "networkx astar_path", t, build_s, len(expanded) + 1, path=path,
                 note="build: a networkx graph from numpy edge lists (timed once); expansions "
                      "counted in an extra untimed run")]
+
+    def bfs_path():  # one-directional BFS (nx.shortest_path would search from both ends)
+        parent = {sc.start: None}
+        for u, v in nx.bfs_edges(G, sc.start):
+            parent[v] = u
+            if v == sc.goal:
+                break
+        path = [sc.goal] if sc.goal in parent else []
+        while path and parent[path[-1]] is not None:
+            path.append(parent[path[-1]])
+        return path[::-1], len(set(parent.values()) - {None})
+
+    t, (path, parents) = timed(bfs_path, repeats)
+    rows.append(Row(sc.size, conn, "networkx bfs_edges", t, build_s, parents, path=path,
+                    optimal=False, note="BFS: nx.bfs_edges from the start until the goal is "
+                    "reached; expansions = the nodes whose edges it listed"))
     # the independent optimum (dijkstra_path would also copy a path list per relaxation)
     t, length = timed(lambda: nx.dijkstra_path_length(G, sc.start, sc.goal, weight="weight"),
-                      repeats)
+                      min(repeats, 3))
     rows.append(Row(sc.size, conn, "networkx dijkstra_path_length", t, build_s, None, length,
                     note="the reference optimum (a cost, no path)"))
     return rows
@@ -171,6 +189,7 @@ def pathfinding_rows(sc: Scenario, conn: int, repeats: int) -> list[Row]:
         from pathfinding.core.diagonal_movement import DiagonalMovement
         from pathfinding.core.grid import Grid
         from pathfinding.finder.a_star import AStarFinder
+        from pathfinding.finder.breadth_first import BreadthFirstFinder
     except ImportError:
         return [Row(sc.size, conn, impl, note="pathfinding not installed "
                     "(pip install -r benchmarks/requirements.txt): skipped")]
@@ -179,23 +198,27 @@ def pathfinding_rows(sc: Scenario, conn: int, repeats: int) -> list[Row]:
     build_s = now() - t0
     # only_when_no_obstacle: a diagonal needs both side cells free, as in lecturekit
     moves = DiagonalMovement.never if conn == 4 else DiagonalMovement.only_when_no_obstacle
-    finder = AStarFinder(diagonal_movement=moves)
-    times, reset = [], []
-    for _ in range(max(1, repeats)):
-        t0 = now()
-        grid.cleanup()  # pathfinding keeps search state in its nodes: reset all of them
-        grid.dirty = False
-        reset.append(now() - t0)
-        t0 = now()
-        nodes, runs = finder.find_path(grid.node(sc.start[1], sc.start[0]),  # (x=col, y=row)
-                                       grid.node(sc.goal[1], sc.goal[0]), grid)
-        times.append(now() - t0)
-    path = [(n.y, n.x) for n in nodes]
+    rows = []
+    for name, finder in ((impl, AStarFinder(diagonal_movement=moves)),
+                         ("python-pathfinding BFS", BreadthFirstFinder(diagonal_movement=moves))):
+        times, reset = [], []
+        for _ in range(max(1, repeats)):
+            t0 = now()
+            grid.cleanup()  # pathfinding keeps search state in its nodes: reset all of them
+            grid.dirty = False
+            reset.append(now() - t0)
+            t0 = now()
+            nodes, runs = finder.find_path(grid.node(sc.start[1], sc.start[0]),  # (x=col, y=row)
+                                           grid.node(sc.goal[1], sc.goal[0]), grid)
+            times.append(now() - t0)
+        rows.append(Row(sc.size, conn, name, float(np.median(times)), build_s, runs,
+                        path=[(n.y, n.x) for n in nodes], reset_s=float(np.median(reset)),
+                        optimal=name == impl,
+                        note="expansions = its heap pops; it must reset every node before each "
+                             "query (grid.cleanup, O(cells)): that time is listed below, not "
+                             "counted"))
     del grid
-    return [Row(sc.size, conn, impl, float(np.median(times)), build_s, runs, path=path,
-                reset_s=float(np.median(reset)),
-                note="expansions = its heap pops; it must reset every node before each query "
-                     "(grid.cleanup, O(cells)): that time is listed below, not counted")]
+    return rows
 
 
 def pyastar2d_rows(sc: Scenario, conn: int, repeats: int) -> list[Row]:
@@ -205,8 +228,8 @@ def pyastar2d_rows(sc: Scenario, conn: int, repeats: int) -> list[Row]:
     except ImportError:
         return [Row(sc.size, conn, impl, note="pyastar2d not installed: skipped")]
     if conn == 8:
-        return [Row(sc.size, conn, impl, note="skipped: its diagonal moves cost 1 and cut "
-                    "corners, a different move rule (4-connected only)")]
+        return [Row(sc.size, conn, impl, note="skipped: its diagonal moves cost the cell's weight "
+                    "(1, not √2) and cut corners, and neither can be changed (4-connected only)")]
     build_s, weights = timed(lambda: np.where(sc.occupancy, np.inf, 1.0).astype(np.float32), repeats)
     t, path = timed(lambda: pyastar2d.astar_path(weights, sc.start, sc.goal, allow_diagonal=False),
                     repeats)
@@ -284,6 +307,7 @@ def fmt_x(x) -> str:
 
 
 def grid_table(rows: list[Row]) -> list[str]:
+    """One family's rows: every planner on every map size and move rule."""
     notes: dict[str, int] = {}
     lines = ["| map | conn | planner | search ms | build ms | search+build ms | expansions "
              "| expansions/s | search vs lk A* | search+build vs lk A* |",
@@ -311,6 +335,39 @@ def grid_table(rows: list[Row]) -> list[str]:
     return lines
 
 
+def family_summary(rows: list[Row]) -> list[str]:
+    """Each family at its largest map: A* against the peers, and the rates."""
+    lines = ["| family | map | A* 4-conn exp/s | × networkx | × pyastar2d (slower) | "
+             "A* 8-conn exp/s | × networkx | BFS 4 / 8-conn nodes/s | expansions A* 4 / 8 "
+             "(lk, networkx) |", "|---|---|---:|---:|---:|---:|---:|---:|---|"]
+    for family in dict.fromkeys(r.family for r in rows):
+        here = [r for r in rows if r.family == family]
+        n = max(r.size for r in here)
+
+        def get(impl, conn, n=n, here=here):
+            return next((r for r in here if r.size == n and r.connectivity == conn
+                         and r.impl == impl and r.search_s is not None), None)
+
+        cells = []
+        for conn in (4, 8):
+            a, nx_a = get("lecturekit astar", conn), get("networkx astar_path", conn)
+            cells.append(fmt_int(a.rate) if a else "—")
+            cells.append(fmt_x(nx_a.search_s / a.search_s) if a and nx_a else "—")
+            if conn == 4:
+                pa = get("pyastar2d (C++)", 4)
+                cells.append(fmt_x(a.search_s / pa.search_s) if a and pa else "—")
+        b4, b8 = get("lecturekit bfs", 4), get("lecturekit bfs", 8)
+        cells.append(f"{fmt_int(b4.rate if b4 else None)} / {fmt_int(b8.rate if b8 else None)}")
+        exp = []
+        for conn in (4, 8):
+            a, nx_a = get("lecturekit astar", conn), get("networkx astar_path", conn)
+            exp.append(f"{fmt_int(a.expansions if a else None)}, "
+                       f"{fmt_int(nx_a.expansions if nx_a else None)}")
+        cells.append(" / ".join(exp))
+        lines.append(f"| {family} | {n}² | " + " | ".join(cells) + " |")
+    return lines
+
+
 def trace_table(rows: list[dict]) -> list[str]:
     lines = ["| map | conn | search | trace=False ms | trace=True ms | ratio | events "
              "| records | extra bytes/event |", "|---|---|---|---:|---:|---:|---:|---:|---:|"]
@@ -326,47 +383,55 @@ def trace_table(rows: list[dict]) -> list[str]:
     return lines
 
 
-def targets(rows: list[Row], trace: list[dict], replan: dict | None, builds: dict) -> list[dict]:
-    """Each target: what it asks, the measured value, met or not."""
+def targets(rows: list[Row], trace: list[dict], replan: dict | None, builds: dict,
+            replay: dict | None = None) -> list[dict]:
+    """Each target: what it asks, the measured value, met or not (per map family for
+    the searches' speed, at the family's largest map)."""
     out = []
 
     def add(what, value, ok, unit=""):
         out.append(dict(target=what, measured=value, unit=unit,
                         met=None if ok is None else bool(ok)))
 
-    sizes = sorted({r.size for r in rows})
-    n = 1000 if 1000 in sizes else (sizes[-1] if sizes else None)
-    at = f" (measured at {n}², not 1000²)" if n not in (None, 1000) else ""
+    for family in dict.fromkeys(r.family for r in rows):
+        here = [r for r in rows if r.family == family]
+        sizes = sorted({r.size for r in here})
+        n = 1000 if 1000 in sizes else sizes[-1]
+        at = f"{family} {n}²"
 
-    def get(impl, conn):
-        return next((r for r in rows if r.size == n and r.connectivity == conn and r.impl == impl
-                     and r.search_s is not None), None)
+        def get(impl, conn, n=n, here=here):
+            return next((r for r in here if r.size == n and r.connectivity == conn
+                         and r.impl == impl and r.search_s is not None), None)
 
-    for conn in (4, 8):
-        a = get("lecturekit astar", conn)
-        if a is None:
-            continue
-        nxa = get("networkx astar_path", conn)
-        if nxa:
-            want = 5 if conn == 4 else 2.5
-            add(f"A* {conn}-conn ≥ {want}× networkx astar_path, search only{at}",
-                nxa.search_s / a.search_s, nxa.search_s / a.search_s >= want, "×")
-            if conn == 4:
-                add(f"A* 4-conn ≥ 20× networkx counting its graph build{at}",
-                    nxa.total_s / a.total_s, nxa.total_s / a.total_s >= 20, "×")
-        pf = get("python-pathfinding A*", conn)
-        if pf:
-            add(f"A* {conn}-conn ahead of python-pathfinding (search){at}",
-                pf.search_s / a.search_s, pf.search_s > a.search_s, "×")
-        pa = get("pyastar2d (C++)", conn)
-        if pa:
-            add(f"A* 4-conn within 15× of pyastar2d{at}", a.search_s / pa.search_s,
-                a.search_s / pa.search_s <= 15, "× slower")
-        add(f"A* {conn}-conn ≥ 250 000 expansions/s{at}", a.rate, a.rate >= 250_000, "/s")
-        d = get("lecturekit dijkstra", conn)
-        add(f"Dijkstra {conn}-conn ≥ 500 000 expansions/s{at}", d.rate, d.rate >= 500_000, "/s")
-        b = get("lecturekit bfs", conn)
-        add(f"BFS {conn}-conn ≥ 1 500 000 nodes/s{at}", b.rate, b.rate >= 1_500_000, "/s")
+        for conn in (4, 8):
+            a = get("lecturekit astar", conn)
+            if a is None:
+                continue
+            nxa = get("networkx astar_path", conn)
+            if nxa:
+                want = 5 if conn == 4 else 2.5
+                add(f"{at}: A* {conn}-conn ≥ {want}× networkx astar_path, search only",
+                    nxa.search_s / a.search_s, nxa.search_s / a.search_s >= want, "×")
+                if conn == 4 and family == "random25":
+                    add(f"{at}: A* 4-conn ≥ 20× networkx counting its graph build",
+                        nxa.total_s / a.total_s, nxa.total_s / a.total_s >= 20, "×")
+            pf = get("python-pathfinding A*", conn)
+            if pf and family == "random25":
+                add(f"{at}: A* {conn}-conn ahead of python-pathfinding (search)",
+                    pf.search_s / a.search_s, pf.search_s > a.search_s, "×")
+            pa = get("pyastar2d (C++)", conn)
+            if pa:
+                add(f"{at}: A* 4-conn within 15× of pyastar2d", a.search_s / pa.search_s,
+                    a.search_s / pa.search_s <= 15, "× slower")
+            add(f"{at}: A* {conn}-conn ≥ 300 000 expansions/s", a.rate, a.rate >= 300_000, "/s")
+            d = get("lecturekit dijkstra", conn)
+            if d and family == "random25":
+                add(f"{at}: Dijkstra {conn}-conn ≥ 500 000 expansions/s", d.rate,
+                    d.rate >= 500_000, "/s")
+            b = get("lecturekit bfs", conn)
+            if b:
+                add(f"{at}: BFS {conn}-conn ≥ 1 500 000 nodes/s", b.rate, b.rate >= 1_500_000,
+                    "/s")
     for (size, conn), s in sorted(builds.items()):
         if size == 1000:
             add(f"GridMap 1000² {conn}-conn build ≤ 50 ms", s * 1e3, s <= 0.050, "ms")
@@ -384,6 +449,8 @@ def targets(rows: list[Row], trace: list[dict], replan: dict | None, builds: dic
             spread = max(spreads)
             add("trace memory linear in events (bytes/event, max/min over map sizes)", spread,
                 spread <= 1.5, "×")
+    if replay:
+        out.extend(replay.get("targets", []))
     if replan:
         out.extend(replan.get("targets", []))
     return out
@@ -433,6 +500,8 @@ def targets_table(tgts: list[dict]) -> list[str]:
             val = f"{v:.1f} ms"
         elif t["unit"] == "µs":
             val = f"{v:.1f} µs"
+        elif t["unit"] == " B":
+            val = f"{v:.0f} B"
         else:
             val = f"{v:.2f}{t['unit']}"
         met = "—" if t["met"] is None else ("yes" if t["met"] else "**no**")
@@ -464,13 +533,19 @@ def parse(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--sizes", default="100,300,1000",
-                   help="square map sides, comma-separated (default 100,300,1000)")
-    p.add_argument("--seed", type=int, default=0, help="first seed of the maps (default 0)")
+                   help="square map sides of the first family, comma-separated "
+                        "(default 100,300,1000)")
+    p.add_argument("--families", default=",".join(FAMILIES),
+                   help=f"map families, comma-separated from {','.join(FAMILIES)} (default: all)")
+    p.add_argument("--family-sizes", default="1000",
+                   help="map sides of the other families (default 1000)")
+    p.add_argument("--seed", type=int, default=0,
+                   help="added to each family's first seed (default 0)")
     p.add_argument("--repeats", type=int, default=5, help="timed runs per figure, median (default 5)")
     p.add_argument("--json", metavar="OUT", help="write every figure as JSON")
     p.add_argument("--markdown", metavar="OUT", help="write the summary as Markdown")
     p.add_argument("--quick", action="store_true",
-                   help="smoke run: sizes 20,40, one repeat, small replanning maps")
+                   help="smoke run: sizes 20,40 (other families 20), one repeat, small maps")
     p.add_argument("--parts", default=None,
                    help=f"which parts to run, comma-separated from {','.join(PARTS)} "
                         "(default: all; with --quick all but widgets)")
@@ -483,9 +558,14 @@ def parse(argv=None):
                    help="corrupt one returned path to prove the checks catch it (exits 1)")
     a = p.parse_args(argv)
     if a.quick:
-        a.sizes, a.repeats, a.replan_sizes = "20,40", 1, "20,40"
+        a.sizes, a.family_sizes, a.repeats, a.replan_sizes = "20,40", "20", 1, "20,40"
     a.sizes = [int(s) for s in a.sizes.split(",") if s.strip()]
+    a.family_sizes = [int(s) for s in a.family_sizes.split(",") if s.strip()]
     a.replan_sizes = [int(s) for s in a.replan_sizes.split(",") if s.strip()]
+    a.families = [s.strip() for s in a.families.split(",") if s.strip()]
+    bad = [f for f in a.families if f not in FAMILIES]
+    if bad:
+        p.error(f"unknown famil(ies) {bad}; choose from {', '.join(FAMILIES)}")
     if a.parts is None:
         a.parts = ",".join(p for p in PARTS if not (a.quick and p == "widgets"))
     a.parts = [s.strip() for s in a.parts.split(",") if s.strip()]
@@ -495,33 +575,45 @@ def parse(argv=None):
     return a
 
 
+def maps(a) -> list[tuple[str, int]]:
+    """``(family, size)`` of every map to run: the first family at ``--sizes``, the
+    others at ``--family-sizes``."""
+    out = []
+    for k, family in enumerate(a.families):
+        out += [(family, n) for n in (a.sizes if k == 0 else a.family_sizes)]
+    return out
+
+
 def main(argv=None) -> int:
     a = parse(argv)
     CLOCK["clock"] = time.process_time if a.clock == "cpu" else time.perf_counter
     say = print
-    say(f"lecturekit benchmarks: sizes {a.sizes}, seed {a.seed}, {a.repeats} repeat(s), "
-        f"parts {a.parts}")
+    say(f"lecturekit benchmarks: families {a.families}, sizes {a.sizes} (others "
+        f"{a.family_sizes}), seed +{a.seed}, {a.repeats} repeat(s), parts {a.parts}")
     info = machine()
     say(f"machine: {info['cpu']}, {info['cores']} cores, Python {info['python']}; "
-        f"versions {info['versions']}")
+        f"versions {info['versions']}; load average {load()}")
     rows: list[Row] = []
     trace: list[dict] = []
     scen: list[dict] = []
     builds: dict = {}
-    replan = None
+    replan = replay = None
     try:
-        for n in a.sizes if {"grid", "trace"} & set(a.parts) else ():
-            sc = make_scenario(n, a.seed)
-            scen.append(dict(size=n, seed=sc.seed, tries=sc.tries, obstacles=int(sc.occupancy.sum()),
-                             fewest_moves_4=sc.moves4))
-            say(f"\n{sc.label}: seed {sc.seed} ({sc.tries} tried), "
+        for family, n in maps(a) if {"grid", "trace"} & set(a.parts) else ():
+            sc = make_family(family, n, FAMILIES[family][3] + a.seed)
+            scen.append(dict(family=family, size=n, seed=sc.seed, tries=sc.tries,
+                             obstacles=int(sc.occupancy.sum()), fewest_moves_4=sc.moves4))
+            say(f"\n{family} {sc.label}: seed {sc.seed} ({sc.tries} tried), "
                 f"{int(sc.occupancy.sum()):,} obstacles, {sc.moves4} moves (4-conn)")
             for conn in (4, 8):
                 if "grid" in a.parts:
                     here = lecturekit_rows(sc, conn, a.repeats)
-                    builds[(n, conn)] = here[0].build_s
+                    if family == a.families[0]:
+                        builds[(n, conn)] = here[0].build_s
                     for peer in (networkx_rows, pathfinding_rows, pyastar2d_rows):
                         here += peer(sc, conn, a.repeats)
+                    for r in here:
+                        r.family = family
                     if a.self_test:
                         bad = next(r for r in here if r.impl == "lecturekit astar")
                         say("--self-test: dropping one cell from lecturekit astar's path")
@@ -533,13 +625,17 @@ def main(argv=None) -> int:
                         rate = "" if r.rate is None else f", {r.rate:,.0f} exp/s"
                         if r.reset_s is not None:
                             rate += f", reset {fmt_ms(r.reset_s)} ms"
-                        say(f"    {r.impl:26s} {fmt_ms(r.search_s):>10s} ms  build "
+                        say(f"    {r.impl:30s} {fmt_ms(r.search_s):>10s} ms  build "
                             f"{fmt_ms(r.build_s):>9s} ms{rate}{'  ' + r.note if r.note else ''}")
                     rows += here
-                if "trace" in a.parts:
+                if "trace" in a.parts and family == a.families[0]:
                     algos = ("astar",) if n > a.trace_max else ("bfs", "dijkstra", "astar")
                     trace += trace_rows(sc, conn, a.repeats, algos)
             gc.collect()
+        if "replay" in a.parts:
+            import replay as replay_benchmark
+
+            replay = replay_benchmark.run(a.repeats, quick=a.quick, say=say)
         if "replan" in a.parts:
             import replanning
 
@@ -549,21 +645,31 @@ def main(argv=None) -> int:
         print(f"\nFAILED: wrong path: {e}", file=sys.stderr)
         return 1
 
-    tgts = targets(rows, trace, replan, builds)
+    tgts = targets(rows, trace, replan, builds, replay)
     if widgets:
         tgts.append(dict(target="widget steps within their targets (see Widget step times)",
                          measured=None, unit="", met=widgets["met"]))
     md = ["# lecturekit benchmarks\n",
-          f"{time.strftime('%Y-%m-%d')}; {info['cpu']}, {info['cores']} cores, "
-          f"Python {info['python']}; {info['versions']}.  Maps: {DENSITY_NOTE}; seeds "
-          + ", ".join(f"{s['size']}²: {s['seed']}" for s in scen)
+          f"{time.strftime('%Y-%m-%d')}; {info['cpu']}, {info['cores']} cores (load average "
+          f"{load()} at the end), Python {info['python']}; {info['versions']}.  Maps: "
+          + "; ".join(f"{s['family']} {s['size']}²: seed {s['seed']}" for s in scen)
           + f"; medians of ≥ {a.repeats} runs, {a.clock} time.  Every path checked real and "
-          "optimal.\n"]
+          "optimal (BFS: the fewest moves).\n"]
     md += ["## Targets\n"] + targets_table(tgts)
     if rows:
-        md += ["\n## Grid searches\n"] + grid_table(rows)
+        md += ["\n## Map families\n"]
+        md += [f"- **{f}**: {FAMILIES[f][0]}; start (0, 0), goal in the far corner, free and "
+               "connected." for f in dict.fromkeys(r.family for r in rows)]
+        md += ["", "Each family at its largest map (A*: search time against the peers'; "
+               "\"× pyastar2d\" is how many times slower lecturekit is):", ""]
+        md += family_summary(rows)
+        for family in dict.fromkeys(r.family for r in rows):
+            md += [f"\n## Grid searches: {family}\n"] + grid_table(
+                [r for r in rows if r.family == family])
     if trace:
         md += ["\n## Trace cost\n"] + trace_table(trace)
+    if replay:
+        md += ["\n## Replay\n"] + replay["markdown"]
     if replan:
         md += ["\n## Replanning\n"] + replan["markdown"]
     if widgets:
@@ -578,13 +684,19 @@ def main(argv=None) -> int:
         Path(a.json).write_text(json.dumps(dict(
             args={k: v for k, v in vars(a).items()}, machine=info, scenarios=scen,
             grid=[r.as_dict() for r in rows], trace=trace,
+            replay=None if replay is None else {k: v for k, v in replay.items() if k != "markdown"},
             replanning=None if replan is None else {k: v for k, v in replan.items() if k != "markdown"},
             widgets=widgets, targets=tgts), indent=1, default=str))
     say("all paths real and optimal")
     return 0
 
 
-DENSITY_NOTE = "random 25 % obstacles, start (0, 0) and goal (n-1, n-1) free and connected"
+def load() -> str:
+    try:
+        return " ".join(f"{x:.1f}" for x in os.getloadavg())
+    except OSError:
+        return "?"
+
 
 if __name__ == "__main__":
     sys.exit(main())

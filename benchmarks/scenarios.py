@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import gc
 import math
+import random
 import statistics
 import time
 from collections import deque
@@ -24,6 +25,17 @@ SQRT2 = math.sqrt(2.0)
 DENSITY = 0.25
 TOLERANCE = 1e-9
 
+#: the map families: name -> (what it is, how it is made, its first seed)
+FAMILIES = {
+    "random25": ("uniform random, 25 % obstacles", "random", 0.25, 0),
+    "random10": ("uniform random, 10 % obstacles", "random", 0.10, 1000),
+    "random25b": ("uniform random, 25 % obstacles, other seeds", "random", 0.25, 2000),
+    "random35": ("uniform random, 35 % obstacles", "random", 0.35, 3000),
+    "maze": ("a maze: corridors one cell wide (recursive backtracker)", "maze", None, 4000),
+    "rooms": ("rooms and doors: 25-cell rooms, walls one cell thick, a door 2-3 cells wide "
+              "in each", "rooms", None, 5000),
+}
+
 
 class WrongPath(AssertionError):
     """A planner returned a path that is not a real, free, optimal path."""
@@ -31,7 +43,7 @@ class WrongPath(AssertionError):
 
 @dataclass
 class Scenario:
-    """A square map with ``density`` obstacles, start and goal in opposite corners."""
+    """A square map of one family, start and goal in opposite corners."""
 
     size: int
     seed: int  # the seed actually used (the first one whose map was connected)
@@ -40,10 +52,84 @@ class Scenario:
     start: tuple[int, int]
     goal: tuple[int, int]
     moves4: int  # fewest side moves start -> goal (the independent reference)
+    family: str = "random25"
 
     @property
     def label(self) -> str:
         return f"{self.size}x{self.size}"
+
+
+def make_family(family: str, size: int, seed: int | None = None) -> Scenario:
+    """The scenario of ``family`` (see :data:`FAMILIES`) on a ``size`` square map."""
+    _, kind, density, first_seed = FAMILIES[family]
+    seed = first_seed if seed is None else seed
+    if kind == "random":
+        sc = make_scenario(size, seed, density)
+    else:
+        occ, goal = (maze if kind == "maze" else rooms)(size, seed)
+        moves = fewest_moves(occ, 4, (0, 0), goal)
+        if moves is None:
+            raise RuntimeError(f"the {family} map {size}x{size} (seed {seed}) is not connected")
+        sc = Scenario(size, seed, 1, occ, (0, 0), goal, moves)
+    sc.family = family
+    return sc
+
+
+def maze(size: int, seed: int) -> tuple[np.ndarray, tuple[int, int]]:
+    """A perfect maze (one way between any two places), corridors and walls one cell wide.
+
+    Recursive backtracking, seeded: the maze's cells are the cells with both
+    coordinates even; a walk from (0, 0) knocks down the wall to a random
+    unvisited neighbour cell, and backs up when there is none.  An even
+    ``size`` leaves its last row and column as wall; the goal is the far
+    corner cell of the maze.
+    """
+    m = size if size % 2 else size - 1
+    cells = (m + 1) // 2
+    occ = np.ones((size, size), dtype=bool)
+    free = occ.tolist()  # (a list of lists is quicker to poke in a Python loop)
+    seen = [[False] * cells for _ in range(cells)]
+    rng = random.Random(seed)
+    seen[0][0] = True
+    free[0][0] = False
+    stack = [(0, 0)]
+    while stack:
+        r, c = stack[-1]
+        nbrs = [(r + dr, c + dc) for dr, dc in ((0, 1), (1, 0), (0, -1), (-1, 0))
+                if 0 <= r + dr < cells and 0 <= c + dc < cells and not seen[r + dr][c + dc]]
+        if not nbrs:
+            stack.pop()
+            continue
+        nr, nc = rng.choice(nbrs)
+        seen[nr][nc] = True
+        free[2 * nr][2 * nc] = False
+        free[r + nr][c + nc] = False  # the wall between the two cells
+        stack.append((nr, nc))
+    return np.array(free, dtype=bool), (m - 1, m - 1)
+
+
+def rooms(size: int, seed: int) -> tuple[np.ndarray, tuple[int, int]]:
+    """Square rooms (25 cells a side; on a small map a quarter of it, at least 5) with
+    walls one cell thick, and a door 2 or 3 cells wide at a random place in every
+    wall between two rooms.  Seeded; start and goal are in the corner rooms."""
+    rng = np.random.default_rng(seed)
+    side = min(25, max(5, size // 4))
+    lines = list(range(side, size - 1, side))  # wall rows and columns
+    occ = np.zeros((size, size), dtype=bool)
+    for p in lines:
+        occ[p, :] = True
+        occ[:, p] = True
+    spans = list(zip([0] + [p + 1 for p in lines], lines + [size]))  # the rooms' extents
+    for p in lines:
+        for a, b in spans:
+            for horizontal in (True, False):
+                width = int(rng.integers(2, 4))
+                lo = int(rng.integers(a, max(a + 1, b - width + 1)))
+                if horizontal:
+                    occ[p, lo:min(b, lo + width)] = False
+                else:
+                    occ[lo:min(b, lo + width), p] = False
+    return occ, (size - 1, size - 1)
 
 
 def make_scenario(size: int, seed: int, density: float = DENSITY) -> Scenario:

@@ -22,6 +22,7 @@ from lecturekit._validate import accepts, boolean, shown
 from lecturekit.errors import HeuristicError
 from lecturekit.search.bestfirst import best_first
 from lecturekit.search.dijkstra import dijkstra
+from lecturekit.search.heuristics import grid_checks
 from lecturekit.search.result import SearchResult, ask, check_space
 
 __all__ = ["astar", "check_heuristic", "HeuristicReport", "HeuristicWarning"]
@@ -180,7 +181,9 @@ def check_heuristic(space, goal, heuristic=None) -> HeuristicReport:
 
     A node *overestimates* when h(n) is larger than the cheapest cost from n
     to the goal (found by Dijkstra backwards from the goal).  An edge u→v is
-    *inconsistent* when h(u) > c(u, v) + h(v).
+    *inconsistent* when h(u) > c(u, v) + h(v).  On a grid every cell is
+    checked at once, with numpy (:mod:`lecturekit.search.heuristics`): about
+    a second for a million cells.
 
     >>> from lecturekit import examples
     >>> report = check_heuristic(examples.astar_sg().graph, "G")
@@ -195,24 +198,21 @@ def check_heuristic(space, goal, heuristic=None) -> HeuristicReport:
     goal = space.require_node(goal, "goal")
     space.check_costs("check_heuristic")
     h = _heuristic_for(space, goal, heuristic)
-    if isinstance(space, Graph):
-        back = space
-        if space.directed:  # costs *to* the goal: search the reversed graph
-            back = Graph(directed=True)
-            for n in space.nodes:
-                back.add_node(n)
-            for u, v, w in space.edges():
-                back.add_edge(v, u, w)
-        dist = dijkstra(back, goal).g
-        nodes = space.nodes
-        edges = [(u, v, w) for u in nodes for v, w in space.neighbors(u)]
-    else:  # grid moves are symmetric
-        dist = dijkstra(space, goal).g
-        nodes = space.free_cells
-        edges = [(u, space.node(j), w) for u in nodes for j, w in space.index_neighbors(space.index(u))]
+    if not isinstance(space, Graph):  # a grid: every cell at once, with numpy
+        hv, true, over, bad = grid_checks(space, goal, heuristic, h)
+        return HeuristicReport(goal, hv, true, over, bad, space.node_label)
+    back = space
+    if space.directed:  # costs *to* the goal: search the reversed graph
+        back = Graph(directed=True)
+        for n in space.nodes:
+            back.add_node(n)
+        for u, v, w in space.edges():
+            back.add_edge(v, u, w)
+    dist = dijkstra(back, goal).g
+    nodes = space.nodes
+    edges = [(u, v, w) for u in nodes for v, w in space.neighbors(u)]
     hv = {n: h(space.index(n)) for n in nodes}
     true = {n: dist.get(n, math.inf) for n in nodes}
     over = [(n, hv[n], true[n]) for n in nodes if hv[n] > true[n] + 1e-9 and true[n] < math.inf]
     bad = [(u, v, w, hv[u], hv[v]) for u, v, w in edges if hv[u] > w + hv[v] + 1e-9]
     return HeuristicReport(goal, hv, true, over, bad, space.node_label)
-

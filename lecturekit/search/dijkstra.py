@@ -8,7 +8,16 @@ The *table method* writes one row per expanded node: the tentative cost of
 every node (∞ until reached), the row's minimum boxed (the node expanded
 next), values carried down unless a cheaper one is found, and the columns of
 finished nodes closed.  :func:`dijkstra_table` builds that table by replaying
-the trace of :func:`dijkstra` — the table is the algorithm's own record.
+the trace of :func:`dijkstra` — the table is the algorithm's own record —
+one step further for each row, so it costs rows × columns.
+
+It is a method for graphs one can write out by hand: at most
+:data:`MAX_TABLE_NODES` (60) columns and rows.  Sixty columns of at least
+five characters are already some 300 characters, two screen widths, and
+3 600 cells; a larger table is scrolled through, not read.  A larger graph
+is stepped through instead: ``dijkstra(graph, start, goal, trace=True)`` and a
+stepper (``lecturekit.widgets.SearchStepper``) show the same values one step
+at a time.
 """
 
 from __future__ import annotations
@@ -23,7 +32,21 @@ from lecturekit.errors import InvalidInputError, NodeNotFoundError
 from lecturekit.search.bestfirst import best_first
 from lecturekit.search.result import SearchResult, ask
 
-__all__ = ["dijkstra", "dijkstra_table", "DijkstraTable", "TableRow"]
+__all__ = ["dijkstra", "dijkstra_table", "DijkstraTable", "TableRow", "MAX_TABLE_NODES"]
+
+#: the most columns (nodes) and rows (expansions) a table has: more do not fit a screen
+MAX_TABLE_NODES = 60
+
+
+def _too_big(what: str, n: int) -> InvalidInputError:
+    """A table of ``n`` columns ("nodes") or rows ("expansions") is too big to show."""
+    unit = "column per node" if what == "nodes" else "row per expansion"
+    return InvalidInputError(
+        f"the table method writes one {unit}, and this table would have {n} {what}; more "
+        f"than {MAX_TABLE_NODES} do not fit on a screen.  For a graph this size use "
+        "dijkstra(graph, start, goal, trace=True) and a stepper "
+        "(lecturekit.widgets.SearchStepper): the same values, one step at a time"
+    )
 
 
 def dijkstra(space, start, goal=None, *, trace: bool = False) -> SearchResult:
@@ -78,6 +101,10 @@ class DijkstraTable:
                 "use dijkstra_table(graph, start, goal) to make the table"
             )
         columns = items("columns", columns, "pass the nodes to show, e.g. graph.nodes")
+        if len(columns) > MAX_TABLE_NODES:
+            raise _too_big("nodes", len(columns))
+        if result.expansions > MAX_TABLE_NODES:
+            raise _too_big("expansions", result.expansions)
         space = result.space
         columns = [space.require_node(n, "column") for n in columns]
         self.result = result
@@ -87,8 +114,9 @@ class DijkstraTable:
         trace = result.trace
         prev: dict = {}
         self._set_in: dict = {}  # node -> row (expanded node) where its final value was written
+        steps = trace.replay()  # each row one step on from the last: rows × columns in all
         for k in range(1, trace.n_steps + 1):
-            state = trace.state_at(k)
+            state = steps.goto(k)
             values = {n: state.g.get(n, math.inf) for n in columns}
             changed = {n for n in columns if values[n] < prev.get(n, math.inf)}
             for n in changed:
@@ -247,6 +275,10 @@ class DijkstraTable:
 def dijkstra_table(graph, start, goal=None) -> DijkstraTable:
     """The lecture's table method for Dijkstra, one row per expanded node.
 
+    A graph of more than :data:`MAX_TABLE_NODES` (60) nodes is refused: its
+    table would not fit on a screen (use ``dijkstra(graph, start, goal,
+    trace=True)`` and a stepper).
+
     Examples
     --------
     >>> from lecturekit import examples
@@ -271,5 +303,7 @@ def dijkstra_table(graph, start, goal=None) -> DijkstraTable:
             f"the table method writes one column per node of a Graph, got {type(graph).__name__}; "
             "for a grid use dijkstra(grid, ...) and the GridStepper"
         )
+    if len(graph) > MAX_TABLE_NODES:
+        raise _too_big("nodes", len(graph))
     result = dijkstra(graph, start, goal, trace=True)
     return DijkstraTable(result, graph.nodes)

@@ -34,13 +34,13 @@ keeps what it is told, as cheaply as it can, and replays it:
   move table's own, not a copy); afterwards the search reports only the moves
   that changed something.  Every other move it looked at was a ``keep``, and
   :attr:`Trace.events` writes those in, in the search's order, when the
-  events are first read.  So a keep costs the search nothing (on a grid most
+  events are read.  So a keep costs the search nothing (on a grid most
   moves lead to a node already seen).
 - BFS and DFS report a push during an expansion with the node alone; its g
   and depth are its parent's plus the move.
 
-:attr:`Trace.raw` holds the records as made.  A ten-line search of one's own
-records the same way::
+:attr:`Trace.raw` holds the records as made (:mod:`lecturekit.search.records`
+says how they are read).  A ten-line search of one's own records the same way::
 
     from collections import deque
     from lecturekit.search import Trace
@@ -66,11 +66,26 @@ records the same way::
 
 A *step* is one expansion with everything it caused; step 0 is the start
 before anything was expanded.
+
+**Reading a large trace.**  The records are read as they are: the step
+boundaries (:attr:`Trace.bounds`) and the number of events are counted from
+them in one pass, and :attr:`Trace.events` is a sequence that decodes a step
+when one of its events is read.  Replaying step ``k`` starts from the nearest
+checkpoint (:mod:`lecturekit.search.replay`): ``state_at(k)``,
+``step_events(k)`` and ``sentence(k)`` cost O(K + state size) wherever ``k``
+lies, and reading the steps in order costs each step's events only.  A
+stepper moves with a cursor, :meth:`Trace.replay`::
+
+    cursor = trace.replay()
+    state = cursor.goto(10)      # replays steps 0..10 (from a checkpoint)
+    state = cursor.next()        # step 11: one step replayed
+    state = cursor.prev()        # step 10 again: from the nearest checkpoint
 """
 
 from __future__ import annotations
 
-import math
+from bisect import bisect_right
+from collections import OrderedDict
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any, NamedTuple
@@ -79,23 +94,21 @@ from lecturekit._format import number as num
 from lecturekit._validate import function, integer, shown
 from lecturekit.errors import InvalidInputError
 from lecturekit.search.algorithms import Algorithm
+from lecturekit.search.records import (
+    Event,
+    Held,
+    Nodes,
+    Step,
+    apply,
+    decode_step,
+    index,
+    nbytes,
+)
+from lecturekit.search.replay import Checkpoints, Events, Replay, Sources
 
-__all__ = ["Recorder", "Event", "Trace", "SearchState", "OpenEntry"]
+__all__ = ["Recorder", "Event", "Trace", "SearchState", "OpenEntry", "Replay"]
 
-INF = math.inf
-_CHANGES = frozenset(("push", "update", "reopen"))  # the records that change a node's g
-
-
-class Event(NamedTuple):
-    """One thing a search did.  ``old`` is the previous g (update, reopen, keep)
-    or, for BFS/DFS pushes, the depth in edges."""
-
-    kind: str
-    node: Any
-    g: float | None = None
-    h: float | None = None
-    parent: Any = None
-    old: float | None = None
+_STEPS_KEPT = 32  # decoded steps kept at hand (a stepper goes back and forth among a few)
 
 
 class OpenEntry(NamedTuple):
@@ -197,10 +210,14 @@ class Trace(Recorder):
     decode : callable
         Turns the search's internal node index into the node (a grid's flat
         index into ``(row, col)``); events are decoded only when read.
+
+    Attributes
+    ----------
+    checkpoint_every : int or None
+        K, the events between two checkpoints of the replay; None (the
+        default) chooses it from the state's size (:mod:`lecturekit.search.replay`).
     """
 
-    #: open-list order: best-first searches sort by (f, -g, insertion); BFS is
-    #: first-in first-out and DFS last-in first-out.
     def __init__(self, algorithm: str, decode: Callable[[Any], Any] = lambda n: n,
                  label: Callable[[Any], str] = str, start=None, goal=None) -> None:
         self.algorithm = _algorithm(algorithm)
@@ -213,27 +230,27 @@ class Trace(Recorder):
         self.raw: list = []
         self._bare = not self.algorithm.informed  # BFS, DFS: pushes need no costs
         self._listing = False  # an expansion that listed its moves is under way
-        self._events: list[Event] | None = None
-        self._bounds: list[int] | None = None
-        self._source: list[int] | None = None
+        self._every: int | None = None
+        self._indexed = -1  # len(raw) when the index below was made
+        self._bounds = self._starts = None
+        self._n_events = self._n_bare = 0
+        self._checkpoints: Checkpoints | None = None
+        self._reader: Held | None = None  # the replay that decodes steps as they are read
+        self._steps: OrderedDict = OrderedDict()  # step -> Step, the last few decoded
+        self._nodes = Nodes(decode)  # numbers decoded into nodes, once each
 
     # ---------------------------------------------------------------- recording
     def _record(self, record) -> None:
         """Keep one record (a test recorder may also copy the search's state here)."""
         self.raw.append(record)
 
-    def _changed(self) -> None:
-        self._events = self._bounds = self._source = None
-
     def push(self, v, g=0.0, h=None, parent=None) -> None:
         if self._listing and self._bare:  # BFS/DFS, during an expansion: the node says it all
             self._record(v)
         else:
-            self._changed()
             self._record(("push", v, g, h, parent, None))
 
     def expand(self, u, moves=()) -> None:
-        self._changed()
         self._listing = bool(moves)
         self._record(("expand", u, moves))
 
@@ -248,124 +265,137 @@ class Trace(Recorder):
         self._record(("stale", u, g_entry, None, None, g_now))
 
     def done(self, goal=None, cost=None) -> None:
-        self._changed()
         self._listing = False
         self._record(("done", goal, cost, None, None, None))
 
+    # ---------------------------------------------------------------- the index
+    def _sync(self) -> None:
+        """Count the events and find the step boundaries, if records came since."""
+        if self._indexed == len(self.raw):
+            return
+        self._bounds, self._starts, self._n_events, self._n_bare = index(self.raw, not self._bare)
+        self._indexed = len(self.raw)
+        self._steps.clear()
+        self._reader = None
+        if self._checkpoints is None:
+            self._checkpoints = Checkpoints(self, self._every)
+        else:
+            self._checkpoints.reset()
+
+    @property
+    def checkpoint_every(self) -> int | None:
+        return self._every
+
+    @checkpoint_every.setter
+    def checkpoint_every(self, k) -> None:
+        if k is not None:
+            k = integer("checkpoint_every", k, "pass the events between two checkpoints, "
+                        "e.g. 1000, or None to let the trace choose", minimum=1)
+        self._every = k
+        if self._checkpoints is not None:
+            self._checkpoints.every = k
+            self._checkpoints.reset()
+            self._reader = None
+
+    # (what Checkpoints, Replay and Events ask of a trace)
+    def _boundaries(self):
+        return self._bounds
+
+    def _count(self) -> int:
+        self._sync()
+        return self._n_events
+
+    def _blank(self) -> Held:
+        return Held()
+
+    def _bytes_per_event(self) -> float:
+        size = nbytes(len(self.raw), len(self._bounds) - 2, self._n_bare)
+        return max(size / max(self._n_events, 1), 1.0)
+
+    def _apply_to(self, held: Held, k: int) -> None:
+        apply(held, self.raw, self._starts[held.at], self._starts[k], self._nodes,
+              not self._bare)
+        held.at = k
+
+    def _replay_key(self):
+        self._sync()
+        return self._checkpoints.version
+
+    def _decoded(self, held: Held) -> Step:
+        """Decode the step ``held`` is at (replaying it); keep it at hand."""
+        k = held.at
+        step = decode_step(held, self.raw, self._starts[k], self._starts[k + 1], self._nodes,
+                           not self._bare)
+        held.at = k + 1
+        self._checkpoints.passed(held)
+        self._steps[k] = step
+        if len(self._steps) > _STEPS_KEPT:
+            self._steps.popitem(last=False)
+        return step
+
+    def _step(self, k: int) -> Step:
+        """Step ``k`` decoded (from the steps at hand, or replayed to)."""
+        self._sync()
+        step = self._steps.get(k)
+        if step is not None:
+            self._steps.move_to_end(k)
+            return step
+        self._reader = held = self._checkpoints.seek(self._reader, k)
+        return self._decoded(held)
+
+    def _walk(self, first: int, stop: int):
+        """Steps ``first .. stop - 1`` decoded in turn, by a replay of their own."""
+        self._sync()
+        checkpoints = self._checkpoints
+        held = checkpoints.seek(None, first)
+        for k in range(first, stop):
+            step = decode_step(held, self.raw, self._starts[k], self._starts[k + 1],
+                               self._nodes, not self._bare)
+            held.at = k + 1
+            checkpoints.passed(held)
+            yield step
+
+    def _events_between(self, start: int, stop: int) -> list[Event]:
+        b = self._bounds
+        first = bisect_right(b, start) - 1
+        last = bisect_right(b, stop - 1) - 1
+        out: list[Event] = []
+        for step in self._walk(first, last + 1):
+            out += step.events
+        return out[start - b[first]:stop - b[first]]
+
+    def _replay_to(self, held: Held | None, k: int):
+        """``(state after step k, the replay left just after it)``."""
+        self._sync()
+        step = self._steps.get(k)
+        if step is None:
+            held = self._checkpoints.seek(held, k)
+            step = self._decoded(held)
+        else:
+            held = self._checkpoints.seek(held, k + 1)
+        return self._state_of(held, k, step.events), held
+
     # ---------------------------------------------------------------- reading
     @property
-    def events(self) -> list[Event]:
-        """Every event, decoded: nodes as the space names them, keeps written in."""
-        if self._events is None:
-            self._events, self._source = self._decode_raw()
-        return self._events
+    def events(self) -> Events:
+        """Every event, nodes as the space names them, keeps written in: a sequence
+        (``len``, ``[i]``, slices, iteration) that decodes a step when it is read."""
+        return Events(self)
 
-    def _decode_raw(self) -> tuple[list[Event], list[int]]:
-        """The events of :attr:`raw`, and for each the raw record it came from
-        (for a keep, the record before it).
-
-        An ``expand`` record holds the expanded node and the moves it looked
-        at; its g, h and parent are the ones the records so far gave it.  After
-        it come the records of the moves that changed something, in the order
-        of its moves; each other move is a keep: ``v`` seen already (BFS, DFS),
-        or a g through ``u`` no better than the one ``v`` had.  BFS and DFS
-        record such a push as the bare node, and no costs at all: a node's g
-        and depth are its parent's plus the move (as
-        :func:`~lecturekit.search.result.tree_sums` works them out).
-        """
-        d = self._decode
-        informed = not self._bare
-        raw = self.raw
-        events: list[Event] = []
-        source: list[int] = []
-        g: dict = {}  # each node's g, h, parent and depth, as the records so far set them
-        h: dict = {}
-        parent: dict = {}
-        depth: dict = {}
-
-        def node(n):
-            return None if n is None else d(n)
-
-        i = 0
-        while i < len(raw):
-            rec = raw[i]
-            kind, u = rec[0], rec[1]
-            if kind == "expand":
-                g_u, p, old = g.get(u), parent.get(u), (None if informed else depth.get(u))
-                events.append(Event("expand", d(u), g_u, h.get(u), node(p), old))
-            elif kind in _CHANGES:
-                _, u, g_u, h_u, p, old = rec
-                if not informed:
-                    old = 0 if p is None else depth.get(p, -1) + 1
-                    if g_u is None and p is None:
-                        g_u = 0.0
-                elif kind == "push" and p is not None:
-                    old = INF  # the g it had: none
-                g[u], h[u], parent[u], depth[u] = g_u, h_u, p, old
-                events.append(Event(kind, d(u), g_u, h_u, node(p), old))
-            else:  # stale, done
-                _, u, g_u, h_u, p, old = rec
-                if not informed and u is not None:  # read off the tree
-                    g_u = g.get(u)
-                events.append(Event(kind, node(u), g_u, h_u, node(p), old))
-            source.append(i)
-            i += 1
-            if kind != "expand":
-                continue
-            g_u = g.get(u)
-            for step, cost in rec[2]:  # the moves u looked at, in its order
-                v = u + step
-                nxt = raw[i] if i < len(raw) else None
-                if not informed and nxt == v and not isinstance(nxt, tuple):  # BFS/DFS pushed v
-                    g[v] = None if g_u is None else g_u + cost
-                    parent[v], depth[v] = u, depth.get(u, 0) + 1
-                    events.append(Event("push", d(v), g[v], None, d(u), depth[v]))
-                elif (informed and isinstance(nxt, tuple) and nxt[0] in _CHANGES
-                      and nxt[1] == v):
-                    k_v, _, g[v], h[v], _, old_v = nxt
-                    parent[v] = u
-                    if k_v == "push":
-                        old_v = INF
-                    events.append(Event(k_v, d(v), g[v], h[v], d(u), old_v))
-                else:
-                    g_keep, old_keep = (g_u + cost, g.get(v, INF)) if informed else (None, None)
-                    events.append(Event("keep", d(v), g_keep, None, d(u), old_keep))
-                    source.append(i - 1)
-                    continue
-                source.append(i)
-                i += 1
-            # a search of one's own may push without listing its moves: bare nodes
-            while not informed and i < len(raw) and not isinstance(raw[i], tuple):
-                v = raw[i]
-                parent[v], depth[v] = u, depth.get(u, 0) + 1
-                g[v] = None
-                events.append(Event("push", d(v), None, None, d(u), depth[v]))
-                source.append(i)
-                i += 1
-        return events, source
+    @property
+    def _source(self) -> Sources:
+        """For each event, the raw record it came from (a keep: the record before it)."""
+        return Sources(self)
 
     def __len__(self) -> int:
         """The number of events (keeps included)."""
-        return len(self.events)
+        return self._count()
 
     @property
-    def bounds(self) -> list[int]:
-        """Event index where each step starts; step k is ``events[b[k]:b[k+1]]``."""
-        if self._bounds is None:
-            b = [0]
-            events = self.events
-            have_expand = False
-            for i, ev in enumerate(events):
-                k = ev.kind
-                if k in ("stale", "expand") and i > 0 and events[i - 1].kind != "stale":
-                    b.append(i)
-                    have_expand = False
-                if k == "expand":
-                    have_expand = True
-            if len(b) > 1 and not have_expand:
-                b.pop()  # trailing stale pops and "done" belong to the last step
-            b.append(len(events))
-            self._bounds = b
+    def bounds(self):
+        """Event index where each step starts; step k is ``events[b[k]:b[k+1]]``
+        (a sequence of ints, counted from the records without decoding them)."""
+        self._sync()
         return self._bounds
 
     @property
@@ -376,8 +406,7 @@ class Trace(Recorder):
     def step_events(self, step: int) -> list[Event]:
         """The events of step ``step`` (0 to :attr:`n_steps`)."""
         step = self._check_step(step)
-        b = self.bounds
-        return self.events[b[step]:b[step + 1]]
+        return list(self._step(step).events)
 
     def _check_step(self, step: int) -> int:
         """``step`` as an int if it is a step of this trace (numpy integers too), else raise."""
@@ -405,66 +434,59 @@ class Trace(Recorder):
             if not kinds or not all(isinstance(k, str) for k in kinds):
                 raise InvalidInputError(f"kinds must be an event kind or a list of them, "
                                         f"got {shown(kinds)}; {fix}")
-        b = self.bounds
-        events = self.events
         for s in range(step + 1, self.n_steps + 1):
-            if any(events[i].kind in kinds for i in range(b[s], b[s + 1])):
+            if self._has_kind(s, kinds):
                 return s
         return None
 
+    def _has_kind(self, s: int, kinds: set) -> bool:
+        """Whether step ``s`` holds an event of one of ``kinds``, read off its records:
+        each record is one event of its own kind (a bare node: a push), and the
+        events a step has beyond its records are its keeps."""
+        b, starts, raw = self._bounds, self._starts, self.raw
+        if "keep" in kinds and b[s + 1] - b[s] > starts[s + 1] - starts[s]:
+            return True
+        for i in range(starts[s], starts[s + 1]):
+            rec = raw[i]
+            if (rec[0] if rec.__class__ is tuple else "push") in kinds:
+                return True
+        return False
+
     # ---------------------------------------------------------------- replay
+    def replay(self) -> Replay:
+        """A cursor for stepping through this trace: ``goto(k)``, ``next()``, ``prev()``
+        (see :class:`~lecturekit.search.replay.Replay`)."""
+        return Replay(self)
+
     def state_at(self, step: int) -> SearchState:
-        """Replay the events of steps ``0..step`` into the state the search held."""
+        """The state the search held after steps ``0..step``, replayed from the
+        nearest checkpoint (O(K + state size), wherever the step lies)."""
         step = self._check_step(step)
-        events = self.events
-        stop = self.bounds[step + 1]
-        open_: dict[Any, tuple] = {}
-        closed: dict[Any, None] = {}
-        g: dict = {}
-        parent: dict = {}
-        depth: dict = {}
-        current = None
-        done = found = False
-        reopened = []
-        counter = 0
-        informed = self.algorithm.informed
-        for ev in events[:stop]:
-            kind, n = ev.kind, ev.node
-            if kind in ("push", "update", "reopen"):
-                open_.pop(n, None)
-                open_[n] = (ev.g, ev.h, ev.parent, counter)
-                counter += 1
-                g[n] = ev.g
-                parent[n] = ev.parent
-                if not informed:
-                    depth[n] = ev.old
-                if kind == "reopen":
-                    closed.pop(n, None)
-                    reopened.append(n)
-            elif kind == "expand":
-                open_.pop(n, None)
-                closed[n] = None
-                current = n
-            elif kind == "done":
-                done = True
-                found = n is not None
-        if informed:
-            order = sorted(open_.items(), key=lambda kv: (kv[1][0] + kv[1][1], -kv[1][0], kv[1][3]))
+        state, self._reader = self._replay_to(self._reader, step)
+        return state
+
+    def _state_of(self, held: Held, step: int, events: list[Event]) -> SearchState:
+        """A :class:`SearchState` of ``held`` (just after ``step``), with copies of its values."""
+        if self.algorithm.informed:
+            order = sorted(held.open.items(),
+                           key=lambda kv: (kv[1][0] + kv[1][1], -kv[1][0], kv[1][3]))
             entries = [OpenEntry(n, gg, hh, gg + hh, p) for n, (gg, hh, p, _) in order]
         else:
-            order = sorted(open_.items(), key=lambda kv: kv[1][3],
+            order = sorted(held.open.items(), key=lambda kv: kv[1][3],
                            reverse=self.algorithm == Algorithm.DFS)
             entries = [OpenEntry(n, gg, None, None, p) for n, (gg, hh, p, _) in order]
         return SearchState(
-            step=step, current=current, open=entries, closed=list(closed), g=g,
-            parent=parent, depth=depth, events=self.step_events(step), done=done,
-            found=found, reopened=reopened,
+            step=step, current=held.current, open=entries, closed=list(held.closed),
+            g=held.g.copy(), parent=held.parent.copy(), depth=held.depth.copy(),
+            events=list(events), done=held.done, found=held.found,
+            reopened=list(held.reopened),
         )
 
     def states(self):
         """Every state, from step 0 to the last."""
+        cursor = self.replay()
         for k in range(self.n_steps + 1):
-            yield self.state_at(k)
+            yield cursor.goto(k)
 
     # ---------------------------------------------------------------- words
     def describe(self, ev: Event, closed=frozenset()) -> str:
@@ -526,17 +548,17 @@ class Trace(Recorder):
         return f"{ev.kind} {L(ev.node)}"
 
     def sentence(self, step: int) -> str:
-        """The events of one step as one sentence, e.g. ``"expand C (g=1); D: g ∞ → 4 via C"``."""
+        """The events of one step as one sentence, e.g. ``"expand C (g=1); D: g ∞ → 4 via C"``.
+
+        A keep of a node that was CLOSED (before this step, or expanded in it)
+        reads "closed, skip".  Reading the steps in order costs each step's
+        events only.
+        """
         step = self._check_step(step)
         if step == 0:
             if self.start is None:
                 return "start"
             return f"start: put {self.label(self.start)} on OPEN"
-        state_before = self.state_at(step - 1)
-        closed = set(state_before.closed)
-        parts = []
-        for ev in self.step_events(step):
-            if ev.kind == "expand":
-                closed.add(ev.node)
-            parts.append(self.describe(ev, closed))
-        return "; ".join(parts)
+        decoded = self._step(step)
+        return "; ".join(self.describe(ev, (ev.node,) if was_closed else ())
+                         for ev, was_closed in zip(decoded.events, decoded.closed))

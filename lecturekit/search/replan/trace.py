@@ -9,7 +9,6 @@ events in words.  A planner makes the one that fits it (``trace_class``).
 from __future__ import annotations
 
 import math
-from itertools import count
 
 from lecturekit._format import key
 from lecturekit._format import number as num
@@ -23,6 +22,7 @@ from lecturekit.search.replan.states import (
     ReplanState,
     obstacles_of,
 )
+from lecturekit.search.replay import Checkpoints
 from lecturekit.search.trace import Event, Trace
 
 __all__ = ["ReplanTrace", "DStarTrace", "DStarLiteTrace"]
@@ -35,6 +35,36 @@ def _set_finite(d: dict, key, value) -> None:
         d.pop(key, None)
     else:
         d[key] = value
+
+
+def _ticket(values: dict) -> int:
+    """The next insertion number of the replayed queue (its last tie-break)."""
+    values["counter"] += 1
+    return values["counter"]
+
+
+def _copied(d: dict) -> dict:
+    return {k: (v.copy() if isinstance(v, (dict, set, list)) else v) for k, v in d.items()}
+
+
+class _Replayed:
+    """A replanner's replay after the first ``at`` steps (``pos`` events): the
+    world as it was then and the planner's values."""
+
+    __slots__ = ("at", "pos", "version", "world", "values")
+
+    def copy(self) -> _Replayed:
+        out = _Replayed.__new__(_Replayed)
+        out.at, out.pos, out.version = self.at, self.pos, self.version
+        out.world, out.values = _copied(self.world), _copied(self.values)
+        return out
+
+    checkpoint = copy  # (a checkpoint is a copy; restoring one copies it again)
+
+    def nbytes(self) -> int:
+        """About how many bytes a copy holds: 60 an entry."""
+        return 60 * sum(len(v) for part in (self.world, self.values) for v in part.values()
+                        if isinstance(v, (dict, set, list)))
 
 
 class ReplanTrace(Trace):
@@ -72,6 +102,7 @@ class ReplanTrace(Trace):
         self.space = space.copy()  # the map as the planner first knew it
         self._events = []
         self._bounds_for = -1
+        self._replayed_for = -1  # len(raw) when the checkpoints were last checked
 
     # ---------------------------------------------------------------- recording
     # What both planners report (each kept as one small tuple, see the table above).
@@ -151,16 +182,56 @@ class ReplanTrace(Trace):
         return succ
 
     # ---------------------------------------------------------------- replay
-    def state_at(self, step: int) -> ReplanState:
-        """Replay the events of steps ``0..step`` into the planner's values then."""
-        self._check_step(step)
-        stop = self.bounds[step + 1]
+    # Replayed from the nearest checkpoint (lecturekit.search.replay), as a
+    # search's trace is; the planner may record more after a step was read, so
+    # a checkpoint or a replay holds only while its step boundary stays put.
+    def _boundaries(self):
+        return self.bounds
+
+    def _count(self) -> int:
+        return len(self.events)
+
+    def _bytes_per_event(self) -> float:
+        return 200.0  # a record and its Event, about 100 bytes each
+
+    def step_events(self, step: int) -> list[Event]:
+        """The events of step ``step`` (0 to :attr:`n_steps`)."""
+        step = self._check_step(step)
+        b = self.bounds
+        return self.events[b[step]:b[step + 1]]
+
+    def _has_kind(self, s: int, kinds: set) -> bool:
+        b = self.bounds
+        return any(self.raw[i][0] in kinds for i in range(b[s], b[s + 1]))
+
+    def _blank(self) -> _Replayed:
         space = self.space
-        grid = isinstance(space, GridMap)
-        world = {"obstacles": set(obstacles_of(space)) if grid else set(), "robot": self.start,
-                 "calls": 0, "done": False, "touched": {}, "changed": {}}
-        values = self._fresh_values()
-        for ev in self.events[:stop]:
+        out = _Replayed()
+        out.at = out.pos = out.version = 0
+        out.world = {"obstacles": set(obstacles_of(space)) if isinstance(space, GridMap) else set(),
+                     "robot": self.start, "calls": 0, "done": False, "touched": {}, "changed": {}}
+        out.values = self._fresh_values()
+        return out
+
+    def _held_now(self, held: _Replayed) -> bool:
+        """Whether ``held`` still stands at its step boundary (records since may have moved it)."""
+        return held.pos == self.bounds[held.at]
+
+    def _checkpoints_now(self) -> Checkpoints:
+        if self._checkpoints is None:
+            self._checkpoints = Checkpoints(self, self._every)
+        elif self._replayed_for != len(self.raw):
+            self._checkpoints.keep_if(self._held_now)
+        self._replayed_for = len(self.raw)
+        return self._checkpoints
+
+    def _replay_key(self):
+        return self._checkpoints_now().version, len(self.raw)
+
+    def _apply_to(self, held: _Replayed, k: int) -> None:
+        stop = self.bounds[k]
+        world, values = held.world, held.values
+        for ev in self.events[held.pos:stop]:
             kind = ev.kind
             if world["done"] and kind != "done":  # the first event after a finished call
                 world["done"] = False
@@ -179,6 +250,26 @@ class ReplanTrace(Trace):
                 if kind == "move":
                     world["robot"] = ev.node
                 self._apply(values, ev, world["touched"])
+        held.at, held.pos = k, stop
+
+    def _replay_to(self, held, k: int):
+        checkpoints = self._checkpoints_now()
+        if held is not None and not self._held_now(held):
+            held = None
+        held = checkpoints.seek(held, k + 1)
+        return self._state_of(held, k), held
+
+    def state_at(self, step: int) -> ReplanState:
+        """The planner's values after steps ``0..step``, replayed from the nearest
+        checkpoint (O(K + state size), wherever the step lies)."""
+        step = self._check_step(step)
+        state, self._reader = self._replay_to(self._reader, step)
+        return state
+
+    def _state_of(self, held: _Replayed, step: int) -> ReplanState:
+        space = self.space
+        grid = isinstance(space, GridMap)
+        world = _copied(held.world)
         here = self.step_events(step)
         limit = (space.shape[0] * space.shape[1] if grid else len(space)) + 1
         common = dict(
@@ -187,7 +278,7 @@ class ReplanTrace(Trace):
             done=world["done"], touched=list(world["touched"]), obstacles=world["obstacles"],
             changed_costs=world["changed"], events=here, shape=space.shape if grid else None,
         )
-        return self._state(values, self._succ_now(world["changed"]), limit, common)
+        return self._state(_copied(held.values), self._succ_now(world["changed"]), limit, common)
 
     # a planner's replay: its values, one event applied to them, the state they make
     def _fresh_values(self) -> dict:
@@ -257,7 +348,7 @@ class DStarTrace(ReplanTrace):
         self._record(("lower", X, k, h, b, None))
 
     def _fresh_values(self) -> dict:
-        return {"h": {}, "k": {}, "tag": {}, "b": {}, "queue": {}, "counter": count()}
+        return {"h": {}, "k": {}, "tag": {}, "b": {}, "queue": {}, "counter": 0}
 
     def _apply(self, values: dict, ev: Event, touched: dict) -> None:
         h, k, tag, b, queue = (values[name] for name in ("h", "k", "tag", "b", "queue"))
@@ -265,7 +356,7 @@ class DStarTrace(ReplanTrace):
         if kind == "insert":
             old_key = queue.get(n)
             if tag.get(n) != OPEN or old_key is None or old_key[0] != ev.g:
-                queue[n] = (ev.g, next(values["counter"]))
+                queue[n] = (ev.g, _ticket(values))
             tag[n] = OPEN
             k[n] = ev.g
             h[n] = ev.h
@@ -327,7 +418,7 @@ class DStarLiteTrace(ReplanTrace):
         self._record(("requeue", u, None, None, None, key))
 
     def _fresh_values(self) -> dict:
-        return {"g": {}, "rhs": {}, "queue": {}, "km": 0.0, "counter": count()}
+        return {"g": {}, "rhs": {}, "queue": {}, "km": 0.0, "counter": 0}
 
     def _apply(self, values: dict, ev: Event, touched: dict) -> None:
         g, rhs, queue = values["g"], values["rhs"], values["queue"]
@@ -342,14 +433,14 @@ class DStarLiteTrace(ReplanTrace):
             if ev.old is None:
                 queue.pop(n, None)
             elif n not in queue or queue[n][0] != ev.old:
-                queue[n] = (ev.old, next(values["counter"]))
+                queue[n] = (ev.old, _ticket(values))
         elif kind == "expand":
             _set_finite(g, n, ev.g)
             if ev.g != INF:  # overconsistent: U.Remove(u); underconsistent u stays in U
                 queue.pop(n, None)
             touched[n] = None
         elif kind == "requeue":
-            queue[n] = (ev.old, next(values["counter"]))
+            queue[n] = (ev.old, _ticket(values))
 
     def _state(self, values: dict, succ, limit: int, common: dict) -> DStarLiteState:
         g = values["g"]
