@@ -68,6 +68,3 @@ __all__ = [
     "status_legend", "graph_layout", "MAX_NUMBERED_CELLS", "draw_replan", "ReplanArtists",
     "REPLAN_COLORS", "replan_flags", "replan_values",
 ]
-
-# names lecturekit.widgets read here before 0.2, kept for one release
-from lecturekit.plotting.style import _fmt  # noqa: E402, F401

@@ -79,7 +79,3 @@ __all__ = [
     "FitReport",
     "FitComparison",
 ]
-
-# the names that lecturekit.widgets read before 0.2 (use lecturekit.trajectory.text); one release
-from lecturekit.trajectory.text import fmt as _fmt  # noqa: E402, F401
-from lecturekit.trajectory.text import poly_text as _poly_text  # noqa: E402, F401

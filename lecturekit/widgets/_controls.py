@@ -37,9 +37,10 @@ further update".  The widget stays usable after either.
 from: ``.step``, ``.n_steps``, ``go(k)``, ``next()``, ``prev()``,
 ``first()``, ``last()``.
 
-:class:`PngFigure` owns one matplotlib figure that pyplot never sees and
-turns it into PNG bytes for an :class:`ipywidgets.Image`, keeping the last
-frames in a small cache: stepping back shows a frame already made.
+:class:`PngFigure` (:mod:`lecturekit.widgets.figure`) owns one matplotlib
+figure that pyplot never sees and turns it into PNG bytes for an
+:class:`ipywidgets.Image`, keeping the last frames in a small cache: stepping
+back shows a frame already made.
 
 Only plain ipywidgets 8 is used (no custom front-end) and button labels are
 text with Unicode symbols, because Font Awesome icons need a network.  The
@@ -52,22 +53,19 @@ from __future__ import annotations
 
 import functools
 import html
-import io
 import math
 import numbers
-from collections import OrderedDict
 from collections.abc import Callable, Mapping, Sequence
 
 import ipywidgets as widgets
 import numpy as np
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
 
 from lecturekit._validate import shown
 from lecturekit.errors import InvalidInputError, LecturekitError
+from lecturekit.widgets.figure import PngFigure  # (its home before: here)
 
 __all__ = ["StepControls", "StepperBase", "PngFigure", "MessageArea", "HasMessages", "error_html",
-           "notice_html", "error_text", "whole_number", "RAISE_ERRORS"]
+           "notice_html", "error_text", "whole_number", "set_quietly", "RAISE_ERRORS"]
 
 #: The default of every widget's ``raise_errors``: False, an action called from
 #: code shows its error and returns (a student's cell never ends in a
@@ -241,6 +239,19 @@ class HasMessages:
         return self.messages.message
 
 
+def set_quietly(owner, widget, value, name: str = "value") -> None:
+    """Set ``widget.<name>`` without ``owner``'s observers taking it as the student's
+    change: they return early while ``owner._quiet`` is True (how a widget puts a
+    control back after a bad value, or shows the value in use)."""
+    if getattr(widget, name) == value:
+        return
+    owner._quiet = True
+    try:
+        setattr(widget, name, value)
+    finally:
+        owner._quiet = False
+
+
 def part(kind, *css: str, **kwargs):
     """A widget of ``kind`` (e.g. ``widgets.HTML``) carrying the CSS classes ``css``."""
     w = kind(**kwargs)
@@ -309,6 +320,8 @@ class StepControls(HasMessages, widgets.VBox):
         self._on_step = on_step
         self._find_next = find_next
         self._quiet = False
+        self.limit: int | None = None  # the last step that may be shown (predict mode)
+        self._limit_reason = ""
         self.messages = MessageArea()
         cb = self.messages.callback
         self.first_button = _button("⇤ first", "lk-first", "back to step 0")
@@ -345,8 +358,9 @@ class StepControls(HasMessages, widgets.VBox):
         self._row1 = row1 = widgets.HBox([self.first_button, self.prev_button, self.next_button,
                                           self.last_button, *self.jump_buttons.values()],
                                          layout=widgets.Layout(flex_flow="row wrap"))
-        row2 = widgets.HBox([self.slider, self.play, self.speed],
-                            layout=widgets.Layout(flex_flow="row wrap", align_items="center"))
+        self._row2 = row2 = widgets.HBox([self.slider, self.play, self.speed],
+                                         layout=widgets.Layout(flex_flow="row wrap",
+                                                               align_items="center"))
         super().__init__([row1, row2, self.notice, self.error])
         self.add_class("lk-step-controls")
         self._sync()
@@ -393,6 +407,8 @@ class StepControls(HasMessages, widgets.VBox):
                 for k, v in (jumps or {}).items()):
             return
         self._make_jumps(jumps)
+        for b in self.jump_buttons.values():  # hidden while a limit holds
+            b.layout.display = "none" if self.limit is not None else None
         self._row1.children = [self.first_button, self.prev_button, self.next_button,
                                self.last_button, *self.jump_buttons.values()]
         self._sync()
@@ -434,11 +450,39 @@ class StepControls(HasMessages, widgets.VBox):
         self._on_step(step)
 
     def _sync(self) -> None:
-        k, n = self.step, self.n_steps
+        k, n = self.step, self.top
         self.first_button.disabled = self.prev_button.disabled = k <= 0
         self.next_button.disabled = self.last_button.disabled = k >= n
         for b in self.jump_buttons.values():
             b.disabled = k >= n
+
+    @property
+    def top(self) -> int:
+        """The last step that may be shown now: :attr:`limit`, or the last step."""
+        return self.n_steps if self.limit is None else min(self.limit, self.n_steps)
+
+    def set_limit(self, limit: int | None, reason: str = "") -> None:
+        """Allow steps ``0..limit`` only (None: every step), e.g. in predict mode.
+
+        Going further shows ``reason`` (``{step}`` is filled in) in the error
+        area; the slider, the play button, the speed and the jump buttons are
+        hidden while a limit holds.
+        """
+        from lecturekit._validate import integer
+
+        self._limit_reason = reason
+        self.limit = None if limit is None else integer(
+            "limit", limit, "give the last step that may be shown, or None", minimum=0)
+        hidden = "none" if limit is not None else None
+        for w in (self._row2, *self.jump_buttons.values()):  # the slider shows how many steps
+            w.layout.display = hidden
+        self.play.playing = False
+        self._sync()
+
+    def _check_limit(self, step: int) -> None:
+        if self.limit is not None and step > self.limit:
+            raise InvalidInputError(
+                (self._limit_reason or "step {step} is not shown yet").format(step=step))
 
     # ---------------------------------------------------------------- moving
     def go(self, step) -> None:
@@ -447,13 +491,14 @@ class StepControls(HasMessages, widgets.VBox):
 
     def _go(self, step) -> None:
         step = whole_number("step", step, 0, self.n_steps)
+        self._check_limit(step)
         self.notice.value = ""
         if step == self.step:
             return
         self.slider.value = step  # -> _slider_moved -> on_step (which puts it back if that fails)
 
     def next(self) -> None:
-        """One step forward (nothing at the last step)."""
+        """One step forward (nothing at the last step; at the :attr:`limit`, its message)."""
         self.run(lambda: self._go(self.step + 1) if self.step < self.n_steps else None)
 
     def prev(self) -> None:
@@ -464,7 +509,8 @@ class StepControls(HasMessages, widgets.VBox):
         self.go(0)
 
     def last(self) -> None:
-        self.go(self.n_steps)
+        """The last step (with a :attr:`limit`: the limit)."""
+        self.go(self.top)
 
     def jump(self, label: str) -> int | None:
         """Press the jump button ``label``: go to the next step with its event kinds."""
@@ -492,13 +538,11 @@ class StepControls(HasMessages, widgets.VBox):
         if self._quiet:
             return
         try:
+            self._check_limit(int(change["new"]))
             self._on_step(int(change["new"]))
         except BaseException:
-            self._quiet = True  # the step could not be drawn: back to the one shown
-            try:
-                self.slider.value = change["old"]
-            finally:
-                self._quiet = False
+            # the step could not be drawn (or may not be shown yet): back to the one shown
+            set_quietly(self, self.slider, change["old"])
             self._sync()
             raise
 
@@ -591,66 +635,3 @@ class StepperBase(HasMessages, widgets.VBox):
 
     def _render(self, step: int) -> None:  # pragma: no cover - abstract
         raise NotImplementedError
-
-
-class PngFigure:
-    """A matplotlib figure outside pyplot, rendered to PNG bytes with a frame cache.
-
-    Parameters
-    ----------
-    figsize : (float, float)
-        Inches; keep it small (4–5 in wide) so a step stays fast.
-    dpi : int
-    cache_size : int
-        How many frames to keep (least recently used are dropped).
-
-    Examples
-    --------
-    >>> pf = PngFigure((2, 1), dpi=50)
-    >>> png = pf.frame("empty", lambda: None)
-    >>> png[:4] == b"\\x89PNG", pf.frame("empty", lambda: 1 / 0) is png
-    (True, True)
-    """
-
-    def __init__(self, figsize=(4.8, 3.4), dpi: int = 90, cache_size: int = 128) -> None:
-        from lecturekit._validate import finite_array, integer, positive
-
-        size = finite_array("figsize", figsize, "give (width, height) in inches, e.g. (4.8, 3.4)")
-        if size.shape != (2,) or not ((0 < size) & (size <= 50)).all():
-            raise InvalidInputError(
-                f"figsize must be (width, height) in inches, each above 0 and at most 50, got "
-                f"{shown(figsize)}")
-        dpi = positive("dpi", dpi, "dots per inch", "give the resolution, e.g. dpi=90")
-        if dpi > 600:
-            raise InvalidInputError(f"dpi must be at most 600, got {dpi:g}; e.g. dpi=90")
-        cache_size = integer("cache_size", cache_size, "give how many frames to keep, e.g. 128",
-                             minimum=1)
-        figsize = (float(size[0]), float(size[1]))
-        self.figure = Figure(figsize=figsize, dpi=dpi)
-        FigureCanvasAgg(self.figure)
-        self.dpi = dpi
-        self.cache_size = int(cache_size)
-        self._frames: OrderedDict = OrderedDict()
-
-    def render(self) -> bytes:
-        """The figure as it is now, as PNG bytes (deterministic: no timestamps)."""
-        buf = io.BytesIO()
-        self.figure.savefig(buf, format="png", dpi=self.dpi, metadata={"Software": None},
-                            pil_kwargs={"compress_level": 1})
-        return buf.getvalue()
-
-    def frame(self, key, update: Callable[[], object]) -> bytes:
-        """The PNG for ``key``: from the cache, or ``update()`` the artists and render."""
-        if key in self._frames:
-            self._frames.move_to_end(key)
-            return self._frames[key]
-        update()
-        png = self.render()
-        self._frames[key] = png
-        if len(self._frames) > self.cache_size:
-            self._frames.popitem(last=False)
-        return png
-
-    def clear(self) -> None:
-        """Forget every cached frame (call when the drawing itself changes)."""
-        self._frames.clear()

@@ -33,6 +33,7 @@ from typing import Any
 import ipywidgets as widgets
 import numpy as np
 
+from lecturekit._format import number
 from lecturekit._validate import integer, is_real, shown
 from lecturekit.arm import TwoLinkArm
 from lecturekit.errors import InvalidInputError
@@ -40,13 +41,18 @@ from lecturekit.plotting.trajectory import plot_arm, plot_trajectory
 from lecturekit.trajectory import (
     MODES,
     Trajectory,
-    _fmt,
-    _poly_text,
     cubic,
     quintic,
     via_points,
 )
-from lecturekit.widgets._controls import HasMessages, MessageArea, PngFigure, whole_number
+from lecturekit.trajectory.text import poly_text
+from lecturekit.widgets._controls import (
+    HasMessages,
+    MessageArea,
+    PngFigure,
+    set_quietly,
+    whole_number,
+)
 from lecturekit.widgets._entries import LIMITS, MAX_VIA_POINTS, check_limit, check_via, parse_numbers
 
 __all__ = ["TrajectoryExplorer", "ArmAnimator", "parse_numbers", "DEFAULT_POINTS",
@@ -65,20 +71,20 @@ def _peaks_html(traj: Trajectory) -> str:
     velocity, acceleration = traj.peak_velocity, traj.peak_acceleration
     return (
         '<p class="lk-peaks">'
-        f"peak |θ̇| = {_fmt(velocity.value)} deg/s at t = {_fmt(velocity.t)} s; "
-        f"peak |θ̈| = {_fmt(acceleration.value)} deg/s² at t = {_fmt(acceleration.t)} s</p>"
+        f"peak |θ̇| = {number(velocity.value)} deg/s at t = {number(velocity.t)} s; "
+        f"peak |θ̈| = {number(acceleration.value)} deg/s² at t = {number(acceleration.t)} s</p>"
     )
 
 
 def _title(traj: Trajectory) -> str:
     """One line that says what is plotted (also the figure's title)."""
     if hasattr(traj, "segments"):
-        angles = ", ".join(_fmt(a) for a in traj.angles)
-        times = ", ".join(_fmt(t) for t in traj.knots)
+        angles = ", ".join(number(a) for a in traj.angles)
+        times = ", ".join(number(t) for t in traj.knots)
         return f"via points ({traj.mode}): {angles}° at {times} s"
     kind = "quintic" if len(traj.coefficients) == 6 else "cubic"
-    return (f"{kind}: {_fmt(traj.theta0)}° → {_fmt(traj.thetaf)}° in {_fmt(traj.duration)} s, "
-            f"v0 = {_fmt(traj.v0)}, vf = {_fmt(traj.vf)} deg/s")
+    return (f"{kind}: {number(traj.theta0)}° → {number(traj.thetaf)}° in {number(traj.duration)} s, "
+            f"v0 = {number(traj.v0)}, vf = {number(traj.vf)} deg/s")
 
 
 class _Trajectories:
@@ -201,8 +207,8 @@ class TrajectoryExplorer(HasMessages, widgets.VBox):
             t = widgets.FloatText(value=value, step=step, layout=widgets.Layout(width="90px"))
             s.add_class(css)
             t.add_class(f"{css}-text")
-            s.observe(cb(lambda change: self._slider_moved(name, change["new"])), names="value")
-            t.observe(cb(lambda change: self._text_typed(name, change["new"])), names="value")
+            s.observe(cb(lambda change: self._control_changed(name, change["new"])), names="value")
+            t.observe(cb(lambda change: self._control_changed(name, change["new"])), names="value")
             row = widgets.HBox([s, t])
             row.add_class(f"{css}-row")
             return s, t, row
@@ -219,12 +225,12 @@ class TrajectoryExplorer(HasMessages, widgets.VBox):
         self.v0_text.add_class("lk-v0")
         self.vf_text.add_class("lk-vf")
         for name, box in (("v0", self.v0_text), ("vf", self.vf_text)):
-            box.observe(cb(lambda change, name=name: self._text_typed(name, change["new"])),
+            box.observe(cb(lambda change, name=name: self._control_changed(name, change["new"])),
                         names="value")
         self.kind_toggle = widgets.ToggleButtons(options=list(KINDS), value=kind,
                                                  description="polynomial")
         self.kind_toggle.add_class("lk-kind")
-        self.kind_toggle.observe(cb(lambda change: self._slider_moved("kind", change["new"])),
+        self.kind_toggle.observe(cb(lambda change: self._control_changed("kind", change["new"])),
                                  names="value")
 
         self._figure = _Trajectories(traj, figsize=(5.6, 5.0), dpi=80)
@@ -366,22 +372,14 @@ class TrajectoryExplorer(HasMessages, widgets.VBox):
         return True
 
     # -------------------------------------------------------------- callbacks
-    def _slider_moved(self, name: str, value: float) -> None:
+    def _control_changed(self, name: str, value) -> None:
+        """A slider, box or the kind toggle changed: apply it, or show the values in use again."""
         if self._quiet:
             return
         try:
             self._apply({name: value})
         except BaseException:
-            self._sync_controls()  # the slider shows the value in use again
-            raise
-
-    def _text_typed(self, name: str, value: float) -> None:
-        if self._quiet:
-            return
-        try:
-            self._apply({name: value})
-        except BaseException:
-            self._sync_controls()  # the box shows the value in use again
+            self._sync_controls()  # the control shows the value in use again
             raise
 
     def _mode_changed(self, _change) -> None:
@@ -415,7 +413,7 @@ class TrajectoryExplorer(HasMessages, widgets.VBox):
         if hasattr(traj, "segments"):
             formula = ""
         else:
-            formula = f"<p><b>{html.escape(_poly_text(traj.coefficients, 'θ'))}</b></p>"
+            formula = f"<p><b>{html.escape(poly_text(traj.coefficients, 'θ'))}</b></p>"
         self.coefficients.value = (
             f'<div><p>{html.escape(title)}</p>{formula}'
             f"{traj.coefficient_table()._repr_html_()}{_peaks_html(traj)}</div>"
@@ -584,11 +582,7 @@ class ArmAnimator(HasMessages, widgets.VBox):
         try:
             self._show(int(change["new"]))
         except BaseException:
-            self._quiet = True  # the frame could not be drawn: back to the one shown
-            try:
-                self.slider.value = change["old"]
-            finally:
-                self._quiet = False
+            set_quietly(self, self.slider, change["old"])  # the frame could not be drawn
             raise
 
     def next(self) -> None:
@@ -614,7 +608,7 @@ class ArmAnimator(HasMessages, widgets.VBox):
         return self.messages.run(self._set_time, t) is True
 
     def _set_time(self, t) -> bool:
-        start, end = _fmt(self.times[0]), _fmt(self.times[-1])
+        start, end = number(self.times[0]), number(self.times[-1])
         if not is_real(t):
             raise InvalidInputError(
                 f"t = {shown(t)} is not a number; give a time in seconds from {start} to {end}")

@@ -39,7 +39,7 @@ def chromium_path():
     try:
         import playwright  # noqa: F401
     except ImportError:
-        pytest.skip("playwright is not installed: pip install -r environment.txt")
+        pytest.skip("playwright is not installed: pip install -r requirements-test.txt")
     return path
 
 

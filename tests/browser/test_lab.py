@@ -17,6 +17,7 @@ import uuid
 import pytest
 
 from lecturekit import examples
+from lecturekit._format import number
 from lecturekit.search import astar, dijkstra_table
 
 from .servers import REPORT
@@ -193,7 +194,7 @@ def test_dijkstra_table_stepper_grows_row_by_row_and_is_fast(executed, artifacts
             # the newest row shows exactly the values of that row of the library's table
             k = rows.count() - 1
             shown = [c.strip() for c in rows.nth(k).locator("td").all_inner_texts()]
-            want = [table._fmt(table.rows[k].values[n]) for n in table.columns]
+            want = [number(table.rows[k].values[n]) for n in table.columns]
             assert shown[:len(want)] == want, (k, shown, want)
     median = statistics.median(latencies)
     REPORT.append(f"DijkstraTableStepper click-to-update latency in JupyterLab: median {median:.0f} ms "

@@ -40,7 +40,7 @@ def voila(chromium_path, workdir):
     try:
         import voila  # noqa: F401
     except ImportError:
-        pytest.skip("voila is not installed: pip install -r environment.txt")
+        pytest.skip("voila is not installed: pip install -r requirements-test.txt")
     port = _free_port()
     log = workdir / "voila.log"
     nb = workdir / "notebooks" / STEPPER_NB
