@@ -20,11 +20,6 @@ from lecturekit.search.replan import DStar, DStarLite
 ROOT = Path(lecturekit.__file__).parent
 MODULES = sorted(p for p in ROOT.rglob("*.py") if "__pycache__" not in p.parts)
 
-#: Rooms not yet split (issue 13 is open for them): this list may only shrink.
-NOT_YET_SPLIT = {"exercises/search.py", "exercises/trajectory.py", "widgets/search.py",
-                 "widgets/trajectory.py"}
-
-
 def package_of(module: str) -> str:
     """``lecturekit.search.replan.dstar`` -> ``lecturekit.search.replan``; a top-level
     module (``lecturekit.graphs``) belongs to the package ``lecturekit``."""
@@ -54,23 +49,13 @@ def private_imports(path: Path):
 
 
 def test_no_module_imports_a_private_name_from_another_package():
-    found = [line for p in MODULES if str(p.relative_to(ROOT)) not in NOT_YET_SPLIT
-             for line in private_imports(p)]
+    found = [line for p in MODULES for line in private_imports(p)]
     assert not found, "\n".join(found)
 
 
 @pytest.mark.parametrize("path", MODULES, ids=lambda p: str(p.relative_to(ROOT)))
 def test_no_module_is_over_700_lines(path):
-    if str(path.relative_to(ROOT)) in NOT_YET_SPLIT:
-        pytest.skip("not split yet (issue 13)")
     assert len(path.read_text().splitlines()) <= 700
-
-
-def test_the_rooms_not_yet_split_are_still_too_big():  # so the list above only shrinks
-    for name in NOT_YET_SPLIT:
-        lines = len((ROOT / name).read_text().splitlines())
-        has_private = any(True for _ in private_imports(ROOT / name))
-        assert lines > 700 or has_private, f"{name} is split: take it off NOT_YET_SPLIT"
 
 
 LISTINGS = [bestfirst.best_first, uninformed.uninformed, DStar.insert, DStar.process_state,

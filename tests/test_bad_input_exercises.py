@@ -69,6 +69,12 @@ def forever(*_args):
         pass
 
 
+def crosses_own(p, q, a, b):
+    def side(u, v, w):
+        return (v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0])
+    return side(a, b, p) * side(a, b, q) < 0 and side(p, q, a) * side(p, q, b) < 0
+
+
 def crosses_divides(p, q, a, b):
     dx = q[0] - p[0]
     return (a[0] - p[0]) / (dx - dx) > 0
@@ -114,8 +120,8 @@ CASES = [
     (lambda: check_bfs_order(AF.graph, "A", INF), "invalid", "got float"),
     (lambda: check_bfs_order(AF.graph, "A", [HUGE, "B"]), "invalid", "item 1, an int of 401 digits, is not"),
     (lambda: check_bfs_order(AF.graph, "A", ["A", NAN]), "invalid", "item 2, nan, is not a node"),
-    (lambda: check_bfs_order(AF.graph, "A", "A" * 100_000), "invalid", "got a list of 100000 items"),
-    (lambda: check_bfs_order(AF.graph, "A", list(range(20_000))), "invalid", "got a list of 20000 items"),
+    (lambda: check_bfs_order(AF.graph, "A", "A" * 100_000), "invalid", "long answer (100000 characters)"),
+    (lambda: check_bfs_order(AF.graph, "A", list(range(20_000))), "invalid", "long answer (20000 items"),
     (lambda: check_bfs_order(AF.graph, "A", np.array(3.0)), "invalid", "got ndarray"),
     (lambda: check_dfs_order(AF.graph, "A", 10**5000), "invalid", "got int"),
     (lambda: check_dfs_order(AF.graph, "A", [10**5000]), "invalid", "an int of about 5001 digits"),
@@ -127,7 +133,7 @@ CASES = [
     (lambda: check_path(R_GRID, np.zeros((2, 3))), "invalid", "is not a node"),
     (lambda: row_b({**ROW_B, "D": HUGE}), "invalid", "too large to compute with"),
     (lambda: row_b({**ROW_B, "D": NAN}), "invalid", "the value for D is nan"),
-    (lambda: row_b({**ROW_B, "D": -INF}), "wrong", "-inf is neither"),
+    (lambda: row_b({**ROW_B, "D": -INF}), "wrong", "-∞ is neither"),
     (lambda: row_b({HUGE: 1}), "invalid", "an int of 401 digits is not a column"),
     (lambda: row_b([0, 2, 1, HUGE, 5, INF]), "invalid", "the value for D is an int of"),
     (lambda: row_b(INF), "invalid", "give the row as a dict"),
@@ -142,8 +148,8 @@ CASES = [
     (lambda: check_f_value(R_SG, 3, "D", "1e400"), "wrong", "∞ is not their sum"),
     (lambda: check_f_value(R_SG, 3, "D", -1e308), "wrong", "-1e+308 is not their sum"),
     (lambda: check_admissible(SG.graph, "G", HUGE), "invalid", "give the overestimating nodes as a list"),
-    (lambda: check_admissible(SG.graph, "G", [INF]), "invalid", "inf is not a node of this graph"),
-    (lambda: check_admissible(SG.graph, "G", {HUGE}), "invalid", "an int of 401 digits is not a node"),
+    (lambda: check_admissible(SG.graph, "G", [INF]), "invalid", "inf, is not a node of this graph"),
+    (lambda: check_admissible(SG.graph, "G", {HUGE}), "invalid", "an int of 401 digits, is not a node"),
     (lambda: wave([[HUGE] * 3] * 3), "invalid", "cell (0, 0) holds an int of 401"),
     (lambda: wave([[INF] * 3] * 3), "invalid", "cell (0, 0) holds inf"),
     (lambda: wave([[1e300] * 3] * 3), "invalid", "cell (0, 0) holds 1e+300"),
@@ -186,8 +192,8 @@ CASES = [
     (lambda: check_dstar_raise(SC, ((0, 0), HUGE)), "invalid", "k = an int of 401 digits is too large"),
     (lambda: check_dstar_raise(SC, ((0, 0), NAN)), "invalid", "k = nan is not a number"),
     (lambda: check_dstar_raise(SC, (np.array([[0, 0]]), 3)), "invalid", "is not a (row, col) pair"),
-    (lambda: roadmap(["S", HUGE, "G"]), "invalid", "an int of 401 digits is not a node name"),
-    (lambda: roadmap(["S", INF, "G"]), "invalid", "inf is not a node name"),
+    (lambda: roadmap(["S", HUGE, "G"]), "invalid", "item 2, an int of 401 digits, is not a node"),
+    (lambda: roadmap(["S", INF, "G"]), "invalid", "item 2, inf, is not a node"),
     (lambda: roadmap("S" * 20000), "invalid", "got a very long answer"),
     (lambda: heur(lambda c: HUGE), "invalid", "too large to compute with"),
     (lambda: heur(lambda c: INF), "invalid", "returned inf for the cell (0, 0)"),
@@ -201,7 +207,7 @@ CASES = [
     (lambda: heur(forever, time_limit=LIMIT), "invalid", "did not return within 0.2 s"),
     (lambda: heur(lambda a, b: 0), "invalid", "missing 1 required positional"),
     (lambda: heur(lambda c: sys.exit()), "invalid", "called exit()"),
-    (lambda: heur("bogus"), "invalid", "unknown grid heuristic 'bogus'"),
+    (lambda: heur("bogus"), "invalid", "'bogus' is the name of a heuristic, not a function"),
     (lambda: check_segment_test(forever, time_limit=LIMIT), "invalid", "did not return within 0.2 s"),
     (lambda: check_segment_test(sleeps, time_limit=LIMIT), "invalid", "did not return within 0.2 s"),
     (lambda: check_segment_test(crosses_divides), "invalid", "raised ZeroDivisionError: division by zero"),
@@ -230,9 +236,7 @@ def test_an_endless_student_function_gives_feedback_within_the_limit_and_the_ker
     assert "of forever: while True:" in fb.message or "of forever: pass" in fb.message  # where it was
     assert took < LIMIT + 1.0
     assert sys.gettrace() is None  # the tracer is gone
-    from lecturekit.roadmap import segments_cross
-
-    assert check_segment_test(segments_cross).correct  # a following call works
+    assert check_segment_test(crosses_own).correct  # a following call works
     assert call_with_limit(sum, [1, 2, 3]) == 6
 
 

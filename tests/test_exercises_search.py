@@ -84,9 +84,16 @@ def test_every_checker_says_not_answered_to_none_and_ellipsis(af, sg, an):
 def test_bfs_order_right_in_every_accepted_form(an):
     g, _ = an
     want = bfs(g, "A").expanded
-    for answer in (want, tuple(want), "".join(want), ", ".join(want), "-".join(want),
+    for answer in (want, tuple(want), np.array(want), ", ".join(want), "-".join(want),
                    " ".join(want).lower(), " → ".join(want)):
         assert check_bfs_order(g, "A", answer).correct, answer
+
+
+def test_a_string_without_separators_is_one_name_not_letters(an):
+    g, _ = an
+    want = bfs(g, "A").expanded
+    fb = check_bfs_order(g, "A", "".join(want))
+    assert fb.status == "invalid" and "separate them" in fb.message, fb
 
 
 def test_bfs_order_typical_mistakes(an):
@@ -129,8 +136,9 @@ def test_order_garbage_gets_advice(an):
 # ---------------------------------------------------------------- paths
 def test_path_right(af, sg, an):
     _, _, r = af
-    for answer in ("ACDF", "A-C-D-F", ["A", "C", "D", "F"], "a c d f"):
-        assert check_path(r, answer).correct
+    for answer in ("A-C-D-F", "A, C, D, F", ["A", "C", "D", "F"], "a c d f", np.array(["A", "C", "D", "F"])):
+        assert check_path(r, answer).correct, answer
+    assert check_path(r, "ACDF").status == "invalid"  # no separators: one (unknown) name
     assert check_path(sg[1], "S-A-C-G").correct
     assert check_path(an[1], "A E I J N").correct
 
@@ -334,24 +342,26 @@ def test_f_value(sg, an):
 # ---------------------------------------------------------------- admissibility
 def test_admissible(sg, an):
     g, _ = sg
-    for answer in (["D"], "D", {"D"}, ("d",), False):
+    for answer in (["D"], "D", {"D"}, ("d",), np.array(["D"]), "d"):
         assert check_admissible(g, "G", answer).correct, answer
     fb = check_admissible(g, "G", [])
-    is_wrong(fb, "missing")
+    is_wrong(fb, "at least one node overestimates")
     hides(fb, "D")
-    is_wrong(check_admissible(g, "G", True), "larger than its cheapest cost")
-    # S is inconsistent on S-A, but not an overestimate
-    is_wrong(check_admissible(g, "G", ["D", "S"]), "inconsistency")
-    # B: h(B) = 4 exceeds its distance from S (3), not its cost to the goal (7)
-    is_wrong(check_admissible(g, "G", ["D", "B"], start="S"), "distance from the start")
-    is_wrong(check_admissible(g, "G", ["C", "D"]), "does not exceed")
+    # the exercise asks which nodes: True/False is no answer, never "correct"
+    for answer in (True, False):
+        assert check_admissible(g, "G", answer).status == "invalid"
+    # S and D are inconsistent along an edge: listing exactly those is consistency, not admissibility
+    is_wrong(check_admissible(g, "G", ["D", "S"]), "consistency")
+    # h compared with the distance from S: S 5 > 0, A 3 > 1, B 4 > 3, D 6 > 5
+    is_wrong(check_admissible(g, "G", ["S", "A", "B", "D"], start="S"), "distance from the start")
+    is_wrong(check_admissible(g, "G", ["C", "D"]), "not this set")
     # the admissible A..N table, and the h(D) = 2 fix of S..G
     ga, _ = an
     assert check_admissible(ga, "N", []).correct
     assert check_admissible(ga, "N", "none").correct
-    is_wrong(check_admissible(ga, "N", False), "consistency")
+    is_wrong(check_admissible(ga, "N", ["A"]), "consistency")
     assert check_admissible(examples.astar_sg(admissible=True).graph, "G", []).correct
-    for answer in (42, ["Q"], 3.0):
+    for answer in (42, ["Q"], 3.0, {"D": True}):
         assert check_admissible(g, "G", answer).status == "invalid"
 
 

@@ -20,7 +20,7 @@ from lecturekit.exercises.trajectory import (
     check_trajectory_values,
     check_via_velocities,
 )
-from lecturekit.roadmap import segments_cross, visibility_graph
+from lecturekit.roadmap import visibility_graph
 from lecturekit.search import astar, dijkstra
 from lecturekit.trajectory import cubic, via_points
 
@@ -243,7 +243,7 @@ def test_via_direction_change_stops_the_joint():
 
 def test_via_garbage():
     assert check_via_velocities(ANGLES, TIMES, None).status == "not answered"
-    assert check_via_velocities(ANGLES, TIMES, "12").status == "invalid"
+    assert check_via_velocities(ANGLES, TIMES, "twelve").status == "invalid"
     assert check_via_velocities(ANGLES, TIMES, [1, 2]).status == "invalid"
 
 
@@ -285,7 +285,7 @@ def test_heuristic_on_grid():
         return max(dr, dc) + (math.sqrt(2) - 1) * min(dr, dc)
 
     assert check_heuristic_admissible_on_grid(GRID, GRID.goal, octile).correct
-    assert check_heuristic_admissible_on_grid(GRID, GRID.goal, "euclidean").correct
+    assert check_heuristic_admissible_on_grid(GRID, GRID.goal, "euclidean").status == "invalid"  # a name
     fb = check_heuristic_admissible_on_grid(GRID, GRID.goal, manhattan)
     assert_wrong(fb, "Manhattan", "diagonal")
     fb = check_heuristic_admissible_on_grid(GRID, GRID.goal, lambda c: 3 * manhattan(c))
@@ -337,7 +337,8 @@ def test_replan_unreachable_goal_is_infinite():
     grid = GridMap.from_text("S.#.G", connectivity=4)
     assert check_replan_cost(grid, (0, 0), (0, 4), [], math.inf).correct
     assert check_replan_cost(grid, (0, 0), (0, 4), [], "inf").correct
-    assert_wrong(check_replan_cost(GridMap.from_text("S...G"), (0, 0), (0, 4), [(0, 2)], 4), "∞")
+    walled = GridMap.from_text("S...G")
+    assert_wrong(check_replan_cost(walled, (0, 0), (0, 4), [(0, 2)], 4), "math.inf if none")
 
 
 # ---------------------------------------------------------------------- roadmaps
@@ -358,8 +359,14 @@ def test_roadmap_path():
     assert check_roadmap_path(POLYS, (0, 2), (4, 2), 7).status == "invalid"
 
 
+def crosses(p, q, a, b):                       # a student's own, right test
+    def side(u, v, w):
+        return (v[0] - u[0]) * (w[1] - u[1]) - (v[1] - u[1]) * (w[0] - u[0])
+    return side(a, b, p) * side(a, b, q) < 0 and side(p, q, a) * side(p, q, b) < 0
+
+
 def test_segment_test_checker():
-    assert check_segment_test(segments_cross).correct
+    assert check_segment_test(crosses).correct
 
     def touching_counts(p, q, a, b):           # uses <= 0: touching counted as crossing
         def o(u, v, w):

@@ -9,9 +9,19 @@ an answer of the wrong type gets advice on the form expected.
 A checker never raises because of an *answer*: every public checker is
 wrapped with :func:`checker`, which turns anything unforeseen into "invalid"
 feedback (a bad *exercise* argument, the notebook author's, still raises its
-lecturekit error).  :func:`read_number` reads a number without ever raising
-(``10**400`` and ``nan`` included), and a student's *function* is called
-through :func:`lecturekit.exercises.safety.call_with_limit`.
+lecturekit error).  Answers are read by :mod:`lecturekit.exercises.reader`
+(the one answer reader, which never raises: ``10**400`` and ``nan`` included),
+and a student's *function* is called through
+:func:`lecturekit.exercises.safety.call_with_limit`.
+
+For grading (nbgrader), a Feedback is true only when correct, and
+:meth:`Feedback.assert_correct` raises ``AssertionError`` with the feedback's
+message otherwise, so a test cell scores a wrong or missing answer zero::
+
+    check_path(result, answer).assert_correct()
+
+Keeping the answer out of a message (the values it may not quote, the tries
+at one exercise) is :mod:`lecturekit.exercises.leaks`.
 """
 
 from __future__ import annotations
@@ -19,18 +29,13 @@ from __future__ import annotations
 import functools
 import html
 import inspect
-import math
-import numbers
 from dataclasses import dataclass
-
-import numpy as np
 
 from lecturekit._validate import shown as _shown
 from lecturekit.errors import LecturekitError
 
 __all__ = ["Feedback", "CORRECT", "WRONG", "NOT_ANSWERED", "INVALID", "is_unanswered",
-           "not_answered", "invalid", "wrong", "correct", "checker", "read_number", "TOO_LARGE",
-           "whole_value", "shown"]
+           "not_answered", "invalid", "wrong", "correct", "checker", "shown"]
 
 CORRECT, WRONG, NOT_ANSWERED, INVALID = "correct", "wrong", "not answered", "invalid"
 
@@ -50,8 +55,30 @@ class Feedback:
     def correct(self) -> bool:
         return self.status == CORRECT
 
+    @property
+    def score(self) -> float:
+        """1.0 for a correct answer, else 0.0 (what an autograder adds up)."""
+        return 1.0 if self.correct else 0.0
+
     def __bool__(self) -> bool:
         return self.correct
+
+    def assert_correct(self) -> Feedback:
+        """Return this feedback if the answer is correct, else raise ``AssertionError(str(self))``.
+
+        For a grading cell: nbgrader gives its points only when the cell runs
+        without an error, so a wrong, invalid or missing answer scores zero,
+        and the error shows the checker's message.
+
+        >>> correct("path").assert_correct().status
+        'correct'
+        >>> not_answered("path").assert_correct()
+        Traceback (most recent call last):
+        AssertionError: … path: not answered yet: replace None with your answer.
+        """
+        if not self.correct:
+            raise AssertionError(str(self))
+        return self
 
     def __str__(self) -> str:
         return f"{_ICON[self.status]} {self.exercise}: {self.message}"
@@ -103,57 +130,6 @@ def shown(value) -> str:
     return _shown(value)
 
 
-#: What :func:`read_number` says about an int too large for a float (e.g. ``10**400``).
-TOO_LARGE = "too large to compute with"
-
-
-def read_number(x, *, words=()) -> tuple[float | None, str]:
-    """``(float, '')`` for a number an answer can hold, else ``(None, why)``; never raises.
-
-    Ints, floats and numpy numbers (and 0-d arrays) count, ``inf`` included;
-    so do the strings of a number and, when given, the ``words`` for infinity
-    (``"inf"``, ``"∞"``).  A bool, ``nan``, text and an int beyond float range
-    (``10**400``: ``why`` is :data:`TOO_LARGE`) do not.
-
-    >>> read_number(3), read_number("2.5"), read_number(10**400)[1], read_number(float("nan"))[1]
-    ((3.0, ''), (2.5, ''), 'too large to compute with', 'not a number (nan)')
-    """
-    if isinstance(x, str):
-        s = x.strip().casefold()
-        if s in words:
-            return math.inf, ""
-        if len(s) > 100:
-            return None, "not a number"
-        try:
-            value = float(s)
-        except ValueError:
-            return None, "not a number"
-        return (None, "not a number (nan)") if math.isnan(value) else (value, "")
-    if isinstance(x, (bool, np.bool_)):
-        return None, "True/False, not a number"
-    if isinstance(x, np.ndarray):
-        if x.ndim != 0 or x.dtype.kind not in "iuf":
-            return None, "an array, not one number"
-        x = x[()]
-    if not isinstance(x, (numbers.Real, np.integer, np.floating)):
-        return None, "not a number"
-    try:
-        value = float(x)
-    except OverflowError:
-        return None, TOO_LARGE
-    except Exception:  # a Real whose __float__ is broken
-        return None, "not a number"
-    return (None, "not a number (nan)") if math.isnan(value) else (value, "")
-
-
-def whole_value(x, limit: int = 10**9) -> int | None:
-    """``x`` as an int if it is a whole number (``3``, ``3.0``, ``np.int64(3)``) within ±``limit``."""
-    value, _ = read_number(x)
-    if value is None or not math.isfinite(value) or not value.is_integer() or abs(value) > limit:
-        return None
-    return int(value)
-
-
 def checker(fn):
     """Make ``fn`` (a checker) return "invalid" feedback instead of raising on an answer it cannot read.
 
@@ -178,3 +154,14 @@ def checker(fn):
                                      "for, with plain numbers and names")
 
     return wrapper
+
+
+_MOVED = {"read_number", "whole_value", "TOO_LARGE"}
+
+
+def __getattr__(name):  # the number readers moved to lecturekit.exercises.reader (kept one release)
+    if name in _MOVED:
+        from lecturekit.exercises import reader
+
+        return getattr(reader, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
