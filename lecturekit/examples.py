@@ -3,7 +3,10 @@
 The data is ``lecturekit/data/lecture_examples.json``: the edges with the
 evidence for each cost, the neighbour order the reference traces used, the
 heuristic, positions for drawing, and the expected answers checked against
-the transcript.  Where edges are reconstructed, ``note`` says so.
+the transcript.  Where edges are reconstructed, ``note`` says so.  The OPEN
+lists of ``expected`` are in the order lecturekit's searches pop them: the
+smallest f, then the larger g, then first in (so they match every trace and
+widget, e.g. H before B at f = 15 after A..N's first step).
 
 >>> ex = dijkstra_af()
 >>> ex.start, ex.goal, ex.expected["path"], ex.expected["cost"]
