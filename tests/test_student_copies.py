@@ -1,13 +1,15 @@
 """Student copies: solutions gone, outputs gone, and every copy runs and says "not answered yet"."""
 
 import json
-import os
 import pathlib
-import subprocess
 import sys
 
 import nbformat
 import pytest
+from jupyter_client.kernelspec import KernelSpecManager
+from jupyter_client.manager import KernelManager
+from nbclient import NotebookClient
+from nbclient.exceptions import CellExecutionError
 
 from lecturekit.errors import InvalidInputError
 from lecturekit.student import BEGIN, END, make_student_copies, make_student_copy, strip_solutions
@@ -50,26 +52,54 @@ def test_a_copy_has_no_solution_and_no_output(tmp_path):
     assert "widgets" not in copy.metadata
 
 
+def _kernel_manager(tmp_path):
+    """A kernel started from this test's own interpreter (what nbval's --nbval-current-env did)."""
+    kernels = tmp_path / "kernels"
+    (kernels / "python3").mkdir(parents=True)
+    (kernels / "python3" / "kernel.json").write_text(json.dumps({
+        "argv": [sys.executable, "-m", "ipykernel_launcher", "-f", "{connection_file}"],
+        "display_name": "Python 3 (the test's interpreter)", "language": "python"}), encoding="utf-8")
+    ksm = KernelSpecManager(kernel_dirs=[str(kernels)], ensure_native_kernel=False)
+    return KernelManager(kernel_name="python3", kernel_spec_manager=ksm)
+
+
+def _printed(cell):
+    """Everything a code cell showed as text: streams, text/plain and text/html results."""
+    text = []
+    for out in cell.get("outputs", []):
+        text.append(str(out.get("text", "")))
+        data = out.get("data", {})
+        text.append(str(data.get("text/plain", "")) + str(data.get("text/html", "")))
+    return "".join(text)
+
+
+@pytest.fixture(scope="module")
+def student_copies(tmp_path_factory):
+    copies = make_student_copies(NOTEBOOKS, tmp_path_factory.mktemp("student"))
+    assert [c.name for c in copies] == [nb.name for nb in NOTEBOOKS]
+    return {c.name: c for c in copies}
+
+
 @pytest.mark.skipif(not NOTEBOOKS, reason="no notebooks yet")
-def test_nbval_runs_the_student_copies_and_every_checker_says_not_answered(tmp_path):
-    """nbval runs every copy top to bottom without error; every checker says "not answered yet"."""
-    copies = make_student_copies(NOTEBOOKS, tmp_path / "student")
-    for copy in copies:
-        text = "\n".join(c.source for c in nbformat.read(copy, as_version=4).cells)
-        assert BEGIN not in text and END not in text, copy.name
-    record = tmp_path / "outputs.jsonl"
-    env = dict(os.environ, LECTUREKIT_NBVAL_RECORD=str(record))
-    # lax: a copy has no stored outputs to compare; what counts is that every cell runs
-    done = subprocess.run(
-        [sys.executable, "-m", "pytest", "-q", "-p", "no:cacheprovider", "-o", "addopts=",
-         "--nbval-lax", "--nbval-current-env", "-p", "tests.nbval_record", *map(str, copies)],
-        cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
-    assert done.returncode == 0, done.stdout[-4000:] + done.stderr[-2000:]
-    cells = [json.loads(line) for line in record.read_text(encoding="utf-8").splitlines()]
-    for copy in copies:
-        mine = [c for c in cells if c["notebook"] == copy.name]
-        exercises = sum("# YOUR CODE HERE" in c["source"] for c in mine)
-        said = sum(c["output"].count("not answered yet") > 0 for c in mine)
-        assert exercises == 0 or said >= exercises, (
-            f"{copy.name}: {exercises} exercises but {said} cells say 'not answered yet'")
-        assert exercises > 0 or copy.name.startswith("00_"), f"{copy.name} has no exercise"
+@pytest.mark.parametrize("name", [nb.name for nb in NOTEBOOKS])
+def test_every_student_copy_runs_and_every_checker_says_not_answered(student_copies, name, tmp_path):
+    """Each copy runs top to bottom without error (nbclient); every checker says "not answered yet"."""
+    copy = student_copies[name]
+    nb = nbformat.read(copy, as_version=4)
+    text = "\n".join(c.source for c in nb.cells)
+    assert BEGIN not in text and END not in text, name
+    client = NotebookClient(nb, km=_kernel_manager(tmp_path), kernel_name="python3", timeout=300,
+                            allow_errors=False, resources={"metadata": {"path": str(copy.parent)}})
+    error = None
+    try:
+        client.execute()
+    except CellExecutionError as exc:
+        error = str(exc)
+    if error is not None:
+        pytest.fail(f"{name} (student copy) stopped with an error:\n{error}")
+    cells = [c for c in nb.cells if c.cell_type == "code"]
+    exercises = sum("# YOUR CODE HERE" in c.source for c in cells)
+    said = sum("not answered yet" in _printed(c) for c in cells)
+    assert exercises == 0 or said >= exercises, (
+        f"{name}: {exercises} exercises but {said} cells say 'not answered yet'")
+    assert exercises > 0 or name.startswith("00_"), f"{name} has no exercise"

@@ -178,7 +178,10 @@ def test_quintic_meets_its_six_conditions(theta0, thetaf, tf, v0, vf, acc0, accf
     a = np.array(traj.coefficients)
     P = np.polynomial.polynomial
     scale = 1 + abs(theta0) + abs(thetaf) + (abs(v0) + abs(vf)) * tf + (abs(acc0) + abs(accf)) * tf**2
-    assert (traj.position(t0), traj.velocity(t0), traj.acceleration(t0)) == (theta0, v0, acc0)
+    at_start = (traj.position(t0), traj.velocity(t0), traj.acceleration(t0))
+    for order, (got, want) in enumerate(zip(at_start, (theta0, v0, acc0))):
+        # not ==: acc0 / 2 loses a subnormal acc0 (hypothesis 6.100 draws 5e-324, which halves to 0.0)
+        assert math.isclose(got, want, rel_tol=1e-12, abs_tol=1e-12 * scale / tf**order), (order, got, want)
     for order, want in enumerate((thetaf, vf, accf)):
         got = P.polyval(tf, P.polyder(a, order)) if order else P.polyval(tf, a)
         assert close(got, want, scale / tf**order, rel=1e-8)
@@ -272,13 +275,17 @@ def test_via_points_hit_every_point_and_position_is_continuous(problem, mode):
     traj = via_points(points, times, mode=mode, v0=v0, vf=vf)
     assert isinstance(traj, PiecewiseTrajectory)
     assert len(traj.segments) == len(points) - 1
-    assert traj.position(times).tolist() == points.tolist()
-    assert traj.angles.tolist() == points.tolist()
-    assert traj.velocity(times[0]) == v0 and traj.velocity(times[-1]) == vf
     scale = 1 + np.abs(points).max()
+    # not ==: a segment evaluated at its far end can be a rounding off (1.0000000000000002 for 1.0)
+    assert close(traj.position(times), points, scale)
+    assert traj.angles.tolist() == points.tolist()
+    v_scale = 1 + np.abs(points).max() / np.diff(times).min() + abs(v0) + abs(vf)
+    assert traj.velocity(times[0]) == v0
+    assert math.isclose(traj.velocity(times[-1]), vf, rel_tol=1e-9, abs_tol=1e-9 * v_scale)
     left, right = _left_right(traj, 0)
     assert close(left, right, scale)
-    assert traj.t0 == times[0] and traj.tf == times[-1]
+    assert traj.t0 == times[0]
+    assert math.isclose(traj.tf, times[-1], rel_tol=1e-12, abs_tol=1e-12)  # t0 + the durations: an ulp off
 
 
 @PROPERTY

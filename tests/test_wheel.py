@@ -96,7 +96,7 @@ def fresh(tmp_path_factory):
     if (importlib.util.find_spec("setuptools.command.bdist_wheel") is None
             and importlib.util.find_spec("wheel") is None):
         pytest.fail("building a wheel offline needs setuptools>=70.1 (or the wheel package) in the "
-                    "test environment: environment.txt must install it")
+                    "test environment: requirements-test.txt must install it")
 
     env = {k: v for k, v in os.environ.items()
            if not k.startswith(("PYTHON", "VIRTUAL_ENV", "PIP_", "JUPYTER", "IPYTHON"))}
