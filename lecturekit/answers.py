@@ -24,12 +24,15 @@ from __future__ import annotations
 import argparse
 import math
 import sys
+from collections import deque
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from heapq import heappop, heappush
 from typing import Any
 
 from lecturekit import examples
 from lecturekit._format import number
+from lecturekit.exercises import check_cubic, check_search, grid_problem, search_problems
 from lecturekit.exercises import variant as make_variant
 from lecturekit.exercises.grids import (
     check_distance,
@@ -189,6 +192,87 @@ def _expansions(ex, heuristic):
     return astar(ex.grid, ex.start, ex.goal, heuristic=heuristic).expansions
 
 
+# ---------------------------------------------------------------------- write it yourself: the key's own code
+def _walk_back(parent, node) -> list:
+    path = [node]
+    while parent[path[-1]] is not None:
+        path.append(parent[path[-1]])
+    return path[::-1]
+
+
+def key_bfs(problem):
+    """BFS: a queue (first in, first out); the goal tested when it comes off the queue."""
+    parent, frontier = {problem.start: None}, deque([problem.start])
+    while frontier:
+        u = frontier.popleft()
+        problem.expand(u)
+        if u == problem.goal:
+            return _walk_back(parent, u)
+        for v, _ in problem.neighbors(u):
+            if v not in parent:
+                parent[v] = u
+                frontier.append(v)
+    return None
+
+
+def key_dfs(problem):
+    """DFS, recursive: the first neighbour first, every node expanded once."""
+    parent, closed = {problem.start: None}, set()
+
+    def visit(u):
+        closed.add(u)
+        problem.expand(u)
+        if u == problem.goal:
+            return True
+        for v, _ in problem.neighbors(u):
+            if v not in closed:
+                parent[v] = u
+                if visit(v):
+                    return True
+        return False
+
+    return _walk_back(parent, problem.goal) if visit(problem.start) else None
+
+
+def key_best_first(problem):
+    """Dijkstra and A* alike: OPEN a heap by f = g + h (h = 0 on a Dijkstra problem)."""
+    g, parent, closed = {problem.start: 0.0}, {problem.start: None}, set()
+    open_heap = [(problem.h(problem.start), 0.0, problem.start)]
+    problem.push(problem.start, 0.0)
+    while open_heap:
+        _, g_u, u = heappop(open_heap)
+        if u in closed:
+            continue
+        closed.add(u)
+        problem.expand(u)
+        if u == problem.goal:
+            return _walk_back(parent, u)
+        for v, cost in problem.neighbors(u):
+            if v not in closed and g_u + cost < g.get(v, math.inf):
+                g[v], parent[v] = g_u + cost, u
+                heappush(open_heap, (g[v] + problem.h(v), g[v], v))
+                problem.push(v, g[v])
+    return None
+
+
+def key_cubic(theta0, thetaf, tf):
+    """The cubic at rest at both ends: a0 = θ0, a1 = 0, a2 = 3(θf − θ0)/tf², a3 = −2(θf − θ0)/tf³."""
+    d = thetaf - theta0
+    return (theta0, 0.0, 3 * d / tf**2, -2 * d / tf**3)
+
+
+for _fn, _text in ((key_bfs, "a BFS (lecturekit.answers.key_bfs)"),
+                   (key_dfs, "a recursive DFS (lecturekit.answers.key_dfs)"),
+                   (key_best_first, "a heap A*/Dijkstra (lecturekit.answers.key_best_first)"),
+                   (key_cubic, "the cubic's four coefficients (lecturekit.answers.key_cubic)")):
+    _fn.text = _text
+
+
+def _grid_checks(ex) -> list:
+    """Notebook 05's exercise 4: the student's bracket map, then the hidden grids."""
+    return [grid_problem(ex.grid, ex.start, ex.goal)] + [p for p in search_problems("astar") if p.grid]
+
+
 E = Exercise
 #: Every exercise of the notebooks, in notebook order.
 EXERCISES: tuple[Exercise, ...] = (
@@ -212,6 +296,10 @@ EXERCISES: tuple[Exercise, ...] = (
       lambda pq: round(math.dist(pq.p, pq.q), 2),
       lambda pq, a: check_distance(pq.p, pq.q, a, "euclidean"),
       'check_distance(pts.p, pts.q, answer, "euclidean")'),
+    E("01.5", "write it yourself: your BFS", lambda v: None, lambda _: key_bfs,
+      lambda _, a: check_search(a, "bfs"), 'check_search(my_bfs, "bfs")'),
+    E("01.6", "write it yourself: your DFS", lambda v: None, lambda _: key_dfs,
+      lambda _, a: check_search(a, "dfs"), 'check_search(my_dfs, "dfs")'),
     E("02.1", "which value is boxed in the row", Variant.dijkstra_graph,
       lambda ex: _row(_table(ex), ex.boxed_row).boxed,
       lambda ex, a: check_boxed(_table(ex), ex.boxed_row, a), "check_boxed(t2, ex.boxed_row, answer)"),
@@ -220,6 +308,8 @@ EXERCISES: tuple[Exercise, ...] = (
       lambda ex, a: check_dijkstra_row(_table(ex), ex.row, a), "check_dijkstra_row(t2, ex.row, answer)"),
     E("02.3", "read the path back", Variant.dijkstra_graph, lambda ex: _table(ex).result.path,
       lambda ex, a: check_path(_table(ex).result, a), "check_path(t2.result, answer)"),
+    E("02.4", "write it yourself: your Dijkstra", lambda v: None, lambda _: key_best_first,
+      lambda _, a: check_search(a, "dijkstra"), 'check_search(my_dijkstra, "dijkstra")'),
     E("03.1", "an f value after step 3", Variant.astar_sg_graph,
       lambda ex: _f_after(_astar_run(ex), ex.step, ex.node),
       lambda ex, a: check_f_value(_astar_run(ex), ex.step, ex.node, a),
@@ -237,6 +327,8 @@ EXERCISES: tuple[Exercise, ...] = (
       lambda ex, a: check_f_value(_astar_run(ex), ex.step, ex.node, a),
       "check_f_value(astar(ex.graph, ex.start, ex.goal, heuristic=ex.heuristic, trace=True), "
       "ex.step, ex.node, answer)"),
+    E("03.5", "write it yourself: your A*", lambda v: None, lambda _: key_best_first,
+      lambda _, a: check_search(a, "astar"), 'check_search(my_astar, "astar")'),
     E("04.1", "which node next after step 3", Variant.astar_an_graph,
       lambda ex: _next_after(_astar_run(ex), 3), lambda ex, a: check_next_expansion(_astar_run(ex), 3, a),
       "check_next_expansion(r_changed, 3, answer)"),
@@ -259,6 +351,9 @@ EXERCISES: tuple[Exercise, ...] = (
       lambda ex: _expansions(ex, "manhattan"),
       lambda ex, a: check_grid_expansions(ex.grid, ex.start, ex.goal, a, heuristic="manhattan"),
       'check_grid_expansions(ex.grid, ex.start, ex.goal, answer, heuristic="manhattan")'),
+    E("05.4", "write it yourself: your A* on grids", Variant.bracket_map, lambda _: key_best_first,
+      lambda ex, a: check_search(a, "astar", problems=_grid_checks(ex)),
+      'check_search(my_grid_astar, "astar", problems=grid_checks)'),
     E("06.1", "the cost after a repair", Variant.replan_practice, _replan_cost,
       lambda ex, a: check_replan_cost(ex.grid, ex.robot, ex.goal, ex.blocked, a),
       "check_replan_cost(ex.grid, ex.robot, ex.goal, ex.blocked, answer)"),
@@ -276,6 +371,8 @@ EXERCISES: tuple[Exercise, ...] = (
     E("07.4", "via velocities by the heuristic", Variant.via_points, _via,
       lambda via, a: check_via_velocities(*via, a, mode="heuristic"),
       'check_via_velocities(*via, answer, mode="heuristic")'),
+    E("07.5", "write it yourself: your cubic", lambda v: None, lambda _: key_cubic,
+      lambda _, a: check_cubic(a), "check_cubic(my_cubic)"),
     E("08.1", "your own crossing test", lambda v: None, lambda _: crosses,
       lambda _, a: check_segment_test(a), "check_segment_test(answer)"),
     E("08.2", "the shortest path round a fifth obstacle", Variant.roadmap_box, _roadmap_path,

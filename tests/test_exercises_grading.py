@@ -112,7 +112,9 @@ def test_the_default_variant_is_the_notebooks_own_numbers():
     assert ex.graph.cost("B", "D") == 1 and ex.note == "B-D costs 1 instead of 3"
     assert v.cubic_move() == (30, -15, 3) and v.via_points() == ([10, 40, 100, 90], [0, 1, 3, 4])
     assert v.astar_sg_graph().graph.cost("C", "G") == 7
-    assert v.astar_an_graph().graph.heuristic["J"] == 4
+    assert v.astar_an_graph().graph.cost("I", "J") == 5  # not the lecture's h(J): its answers were on screen
+    # not notebook 05's own map, whose table shows the counts
+    assert "wall in column 14, rows 3 to 11; S at (7, 2), G at (7, 22)" not in v.bracket_map().note
     assert v.empty_grid().grid.shape == (50, 50)
     # the lecture's own numbers stay in the worked examples
     assert examples.dijkstra_af().graph.cost("B", "D") == 3
@@ -126,9 +128,34 @@ def test_the_answer_key_passes_every_checker(student):
 
 
 def test_a_students_key_answers_do_not_pass_another_students_checks():
+    """(A function the student writes is right for everybody: those exercises are left out.)"""
     mine, theirs = answer_key("ada"), answer_key("grace")
-    passed = [m.exercise.id for m, t in zip(mine, theirs) if t.check(m.answer).correct]
-    assert len(passed) <= len(EXERCISES) // 3, passed
+    data = [(m, t) for m, t in zip(mine, theirs) if not callable(m.answer)]
+    passed = [m.exercise.id for m, t in data if t.check(m.answer).correct]
+    assert len(passed) <= len(data) // 3, passed
+
+
+def test_the_key_lists_every_exercise_of_every_notebook_and_no_other():
+    import re
+
+    headings = []
+    for path in sorted((ROOT / "notebooks").glob("[0-9][0-9]_*.ipynb")):
+        for cell in nbformat.read(path, as_version=4).cells:
+            if cell.cell_type == "markdown":
+                headings += [f"{path.name[:2]}.{int(m.group(1))}"
+                             for m in re.finditer(r"^#+\s*Exercise\s+(\d+)", cell.source, re.MULTILINE)]
+    assert headings == [e.id for e in EXERCISES]
+
+
+def test_the_keys_own_code_is_checked_like_a_students():
+    from lecturekit.answers import key_best_first, key_bfs, key_cubic, key_dfs
+    from lecturekit.exercises import check_cubic, check_search
+
+    for fn, algorithm in ((key_bfs, "bfs"), (key_dfs, "dfs"), (key_best_first, "dijkstra"),
+                          (key_best_first, "astar")):
+        assert check_search(fn, algorithm).correct, (fn.__name__, algorithm)
+    assert not check_search(key_bfs, "dijkstra").correct   # the right code for the wrong question fails
+    assert check_cubic(key_cubic).correct
 
 
 def test_the_answer_key_command_prints_every_exercise(capsys):
@@ -502,14 +529,8 @@ def _submit(release: Path, course: Path, student: str, answers: dict) -> None:
     nbformat.write(nb, target)
 
 
-def test_nbgrader_generate_assignment_and_autograde_score_full_zero_and_partial(tmp_path):
-    venv = _nbgrader_venv()
-    course = tmp_path / "course"
-    (course / "source" / "ex").mkdir(parents=True)
-    shutil.copy(ROOT / "nbgrader_config.py", course / "nbgrader_config.py")
-    source = mark_up(_exercise_notebook(), auto=True)
-    nbformat.write(source, course / "source" / "ex" / "ex.ipynb")
-
+def _grading_env(tmp_path: Path, venv: Path) -> dict:
+    """The environment nbgrader runs in: its own venv on PATH, this test's interpreter as the kernel."""
     # the kernel nbgrader starts is this test's interpreter (lecturekit installed); nbgrader stays apart
     kernels = tmp_path / "jupyter" / "kernels" / "python3"
     kernels.mkdir(parents=True)
@@ -527,6 +548,18 @@ def test_nbgrader_generate_assignment_and_autograde_score_full_zero_and_partial(
                PYTHONPATH=str(stubs),
                JUPYTER_PATH=str(tmp_path / "jupyter"), JUPYTER_CONFIG_DIR=str(tmp_path / "config"),
                JUPYTER_DATA_DIR=str(tmp_path / "data"), JUPYTER_RUNTIME_DIR=str(tmp_path / "runtime"))
+    return env
+
+
+def test_nbgrader_generate_assignment_and_autograde_score_full_zero_and_partial(tmp_path):
+    venv = _nbgrader_venv()
+    course = tmp_path / "course"
+    (course / "source" / "ex").mkdir(parents=True)
+    shutil.copy(ROOT / "nbgrader_config.py", course / "nbgrader_config.py")
+    source = mark_up(_exercise_notebook(), auto=True)
+    nbformat.write(source, course / "source" / "ex" / "ex.ipynb")
+
+    env = _grading_env(tmp_path, venv)
 
     _nbgrader(venv, course, "generate_assignment", "ex", "--force", env=env)
     release = course / "release" / "ex" / "ex.ipynb"
@@ -562,3 +595,40 @@ def test_nbgrader_generate_assignment_and_autograde_score_full_zero_and_partial(
     scores = _scores(course / "gradebook.db", "ex")
     assert scores == {"alice": 4, "bob": 0, "carol": 1, "dave": dave_expected}, scores
     assert dave_expected < 4
+
+
+def test_nbgrader_grades_a_course_notebook_as_shipped(tmp_path):
+    """The round trip on notebook 02 itself, with the metadata it is committed with: the solutions
+    score full marks, the released copy zero, and a copy with two exercises solved (one of them the
+    student's own Dijkstra) exactly those exercises' points, each graded on the student's variant."""
+    venv = _nbgrader_venv()
+    shipped = ROOT / "notebooks" / "02_dijkstra_table_method.ipynb"
+    course = tmp_path / "course"
+    (course / "source" / "w2").mkdir(parents=True)
+    shutil.copy(ROOT / "nbgrader_config.py", course / "nbgrader_config.py")
+    shutil.copy(shipped, course / "source" / "w2" / "w2.ipynb")
+    source = nbformat.read(shipped, as_version=4)
+    grading = {i: c.metadata["nbgrader"] for i, c in enumerate(source.cells) if "nbgrader" in c.metadata}
+    tests = {m["grade_id"]: m["points"] for m in grading.values() if m.get("grade")}
+    answers = {m["grade_id"]: i for i, m in grading.items() if m.get("solution")}
+    assert len(tests) >= 4 and all(g.replace("-test", "-answer") in answers for g in tests), tests
+
+    env = _grading_env(tmp_path, venv)
+    _nbgrader(venv, course, "generate_assignment", "w2", "--force", env=env)
+    release = course / "release" / "w2" / "w2.ipynb"
+
+    def submit(student, solved):
+        nb = nbformat.read(release, as_version=4)
+        for grade_id in solved:
+            nb.cells[answers[grade_id]].source = source.cells[answers[grade_id]].source
+        target = course / "submitted" / student / "w2" / "w2.ipynb"
+        target.parent.mkdir(parents=True, exist_ok=True)
+        nbformat.write(nb, target)
+
+    submit("alice", list(answers))                    # every solution: full marks
+    submit("bob", [])                                 # the released copy: zero
+    submit("carol", ["ex1-answer", "ex4-answer"])     # two of them, on carol's own variant
+    _nbgrader(venv, course, "autograde", "w2", "--force", env=env)
+    scores = _scores(course / "gradebook.db", "w2")
+    assert scores == {"alice": sum(tests.values()), "bob": 0,
+                      "carol": tests["ex1-test"] + tests["ex4-test"]}, (scores, tests)

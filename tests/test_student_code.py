@@ -930,3 +930,39 @@ def test_cubic_garbage_and_safety():
     assert "did not return within 0.2 s" in str(fb)
     assert check_cubic(right_cubic).correct
     assert check_cubic(M._a3_sign).stepper().n_steps == 0
+
+
+# ====================================================================== a grid the student can see
+GRID8 = """S...#...
+.##.#.#.
+....#.#.
+.#....#G"""
+
+
+def test_a_visible_grid_problem_accepts_a_correct_astar_and_quotes_its_values_on_a_wrong_one():
+    from lecturekit import GridMap
+    from lecturekit.exercises import grid_problem
+
+    visible = grid_problem(GridMap.from_text(GRID8, connectivity=8))
+    assert (visible.start, visible.goal, visible.hidden, visible.grid) == ((0, 0), (3, 7), False, True)
+    problems = [visible] + [p for p in search_problems("astar") if p.grid]
+    fb = check_search(dijkstra_heap, "astar", problems=problems, exercise="your A* on grids")
+    assert fb.correct, str(fb)
+    assert "your map and 2 hidden variants" in str(fb)
+    fb = check_search(wrong_greedy, "astar", problems=problems, exercise="your A* on grids")
+    assert not fb.correct and fb.misconception == "f = h (greedy)"
+    assert "your 4 x 8 map (8-connected" in str(fb) and "f = " in str(fb)  # its values: the map is seen
+
+
+@pytest.mark.parametrize("grid, kwargs, message", [
+    ("not a grid", {}, "needs a GridMap"),
+    (None, {"start": (0, 4)}, "inside an obstacle"),
+    (None, {"algorithm": "best"}, "algorithm must be one of"),
+])
+def test_grid_problem_refuses_bad_input_by_name(grid, kwargs, message):
+    from lecturekit import GridMap
+    from lecturekit.errors import InvalidInputError
+    from lecturekit.exercises import grid_problem
+
+    with pytest.raises(InvalidInputError, match=message):
+        grid_problem(GridMap.from_text(GRID8) if grid is None else grid, **kwargs)

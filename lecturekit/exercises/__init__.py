@@ -39,9 +39,10 @@ the table does not have) is the notebook author's and raises a lecturekit error.
 """
 
 from lecturekit.exercises.base import Feedback, is_unanswered
+from lecturekit.exercises.problems import grid_problem, search_problems
 from lecturekit.exercises.safety import StudentCodeError, call_with_limit
 from lecturekit.exercises.student_code import CodeFeedback, check_cubic, check_search
 from lecturekit.exercises.variants import Variant, variant
 
 __all__ = ["Feedback", "is_unanswered", "call_with_limit", "StudentCodeError", "check_search",
-           "check_cubic", "CodeFeedback", "variant", "Variant"]
+           "check_cubic", "CodeFeedback", "variant", "Variant", "grid_problem", "search_problems"]

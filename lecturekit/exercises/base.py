@@ -26,9 +26,11 @@ at one exercise) is :mod:`lecturekit.exercises.leaks`.
 
 from __future__ import annotations
 
+import dis
 import functools
 import html
 import inspect
+import types
 from dataclasses import dataclass
 
 from lecturekit._validate import shown as _shown
@@ -95,8 +97,34 @@ class Feedback:
 
 
 def is_unanswered(value) -> bool:
-    """True for the placeholders a student copy starts with (``None``, ``...``)."""
-    return value is None or value is Ellipsis
+    """True for the placeholders a student copy starts with (``None``, ``...``).
+
+    A function whose body is still the student copy's stub (only a docstring,
+    comments, ``pass`` or ``...``: it returns None at once) is unanswered too,
+    so a "write it yourself" skeleton gets "not answered yet", not a verdict.
+
+    >>> def my_search(problem):
+    ...     'Your search.'
+    ...     # YOUR CODE HERE
+    >>> is_unanswered(None), is_unanswered(my_search), is_unanswered(len)
+    (True, True, False)
+    """
+    return value is None or value is Ellipsis or _is_stub(value)
+
+
+def _is_stub(fn) -> bool:
+    """True if ``fn`` is a ``def`` function whose body does nothing but return None.
+
+    A lambda is never a skeleton: ``lambda a, b, c: None`` is an answer, and is judged.
+    """
+    if not isinstance(fn, types.FunctionType) or fn.__name__ == "<lambda>":
+        return False
+    code = fn.__code__
+    if code.co_flags & (inspect.CO_GENERATOR | inspect.CO_COROUTINE | inspect.CO_ASYNC_GENERATOR):
+        return False
+    ops = [(i.opname, i.argval) for i in dis.get_instructions(code)
+           if i.opname not in ("RESUME", "NOP", "CACHE")]
+    return ops in ([("LOAD_CONST", None), ("RETURN_VALUE", None)], [("RETURN_CONST", None)])
 
 
 def not_answered(exercise: str, hint: str = "") -> Feedback:

@@ -67,8 +67,8 @@ from lecturekit.graphs import Graph
 from lecturekit.grids import GridMap
 from lecturekit.search.trace import Trace
 
-__all__ = ["SearchProblem", "ProblemSpec", "ExpansionLimit", "search_problems", "ALGORITHMS",
-           "reference_result"]
+__all__ = ["SearchProblem", "ProblemSpec", "ExpansionLimit", "search_problems", "grid_problem",
+           "ALGORITHMS", "reference_result"]
 
 #: The searches a student can write, and how feedback names them.
 ALGORITHMS = {"bfs": "BFS", "dfs": "DFS", "dijkstra": "Dijkstra", "astar": "A*"}
@@ -294,13 +294,13 @@ def _spec_from_graph(key, title, family, algorithm, graph: Graph, start, goal, h
                        False, {u: k for k, u in enumerate(adjacency)})
 
 
-def _spec_from_grid(key, title, family, algorithm, grid: GridMap, start, goal) -> ProblemSpec:
+def _spec_from_grid(key, title, family, algorithm, grid: GridMap, start, goal, hidden=True) -> ProblemSpec:
     adjacency = {cell: tuple((v, float(c)) for v, c in grid.neighbors(cell)) for cell in grid.free_cells}
     h = {u: 0.0 for u in adjacency}
     if algorithm == "astar":
         hf = grid.heuristic_function(goal)
         h = {u: float(hf(grid.index(u))) for u in adjacency}
-    return ProblemSpec(key, title, family, algorithm, adjacency, start, goal, h, grid, True, True,
+    return ProblemSpec(key, title, family, algorithm, adjacency, start, goal, h, grid, hidden, True,
                        {u: k for k, u in enumerate(adjacency)})
 
 
@@ -499,6 +499,35 @@ def search_problems(algorithm: str, seed: int = 0) -> list[ProblemSpec]:
         names = ", ".join(repr(a) for a in ALGORITHMS)
         raise InvalidInputError(f"algorithm must be one of {names}, got {shown(algorithm)}")
     return list(_problems(algorithm, int(seed)))
+
+
+def grid_problem(grid, start=None, goal=None, algorithm: str = "astar",
+                 title: str | None = None) -> ProblemSpec:
+    """A problem on a grid the student can see, for ``check_search(..., problems=[...])``.
+
+    ``start`` and ``goal`` default to the grid's own (``S`` and ``G`` of a text
+    map).  Its heuristic is the grid's (Manhattan when 4-connected, octile when
+    8-connected; 0 unless ``algorithm="astar"``).  It is not hidden: the
+    student has the map, so feedback may quote its values.
+
+    >>> from lecturekit import GridMap
+    >>> spec = grid_problem(GridMap.from_text("S.#\\n..G", connectivity=8))
+    >>> spec.start, spec.goal, spec.grid, spec.hidden, round(spec.heuristic[(0, 0)], 3)
+    ((0, 0), (1, 2), True, False, 2.414)
+    """
+    if not isinstance(grid, GridMap):
+        raise InvalidInputError(f"grid_problem needs a GridMap, got {shown(grid)}; "
+                                "make one with GridMap.from_text(...) or GridMap(occupancy)")
+    if algorithm not in ALGORITHMS:
+        names = ", ".join(repr(a) for a in ALGORITHMS)
+        raise InvalidInputError(f"algorithm must be one of {names}, got {shown(algorithm)}")
+    start = grid.require_free(grid.start if start is None else start, "start")
+    goal = grid.require_free(grid.goal if goal is None else goal, "goal")
+    rows, cols = grid.shape
+    title = title or (f"your {rows} x {cols} map ({grid.connectivity}-connected, start {start}, "
+                      f"goal {goal})")
+    return _spec_from_grid(f"visible grid {rows}x{cols}", title, f"grid{grid.connectivity}", algorithm,
+                           grid, start, goal, hidden=False)
 
 
 def reference_result(spec: ProblemSpec):

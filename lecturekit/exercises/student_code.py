@@ -211,7 +211,8 @@ def check_search(fn, algorithm: str, *, seconds: float | None = None, seed: int 
     exercise = exercise or f"your {ALGORITHMS[algorithm]}"
     if is_unanswered(fn):
         return CodeFeedback(exercise, NOT_ANSWERED,
-                            "not answered yet: write your function and pass it (without brackets).")
+                            "not answered yet: write your function (its body goes where it says "
+                            "# YOUR CODE HERE) and pass it by name, without brackets.")
     if not callable(fn):
         return CodeFeedback(exercise, INVALID,
                             f"check_search needs your function itself, got {shown(fn)}; pass it "
@@ -230,17 +231,26 @@ def check_search(fn, algorithm: str, *, seconds: float | None = None, seed: int 
         if not run.ok:
             others = [s for s in everything if s not in specs]
             return _wrong(fn, algorithm, exercise, specs + others, runs, i, seconds)
-    lecture = sum(not s.hidden for s in specs)
-    if len(specs) == 1:
-        where = f"on {specs[0].title}"
-    elif lecture == len(specs):
-        where = f"on all {len(specs)} of the lecture's graphs"
-    else:
-        where = (f"on all {len(specs)} problems (the lecture's {lecture} graphs and "
-                 f"{len(specs) - lecture} hidden variants)")
+    where = _where(specs)
     return CodeFeedback(exercise, CORRECT,
                         f"correct: a legal expansion at every step and the right path {where}.",
                         run=runs[0])
+
+
+def _where(specs) -> str:
+    """Where a correct search was checked, in words: "on all 8 problems (the lecture's 2 graphs ...)"."""
+    if len(specs) == 1:
+        return f"on {specs[0].title}"
+    lecture = sum(s.family == "lecture" for s in specs)
+    visible = sum(not s.hidden for s in specs) - lecture
+    hidden = len(specs) - lecture - visible
+    if lecture == len(specs):
+        return f"on all {len(specs)} of the lecture's graphs"
+    parts = [f"the lecture's {lecture} graph{'s' * (lecture != 1)}"] if lecture else []
+    parts += [("your map" if visible == 1 else f"{visible} maps you can see")] if visible else []
+    parts += [f"{hidden} hidden variant{'s' * (hidden != 1)}"] if hidden else []
+    said = parts[0] if len(parts) == 1 else ", ".join(parts[:-1]) + " and " + parts[-1]
+    return f"on all {len(specs)} problems ({said})"
 
 
 def _chosen(problems, algorithm) -> list:

@@ -19,9 +19,13 @@ students get different numbers and the same checker is right for both::
   changes another's data.
 * **No id** (neither argument nor environment) gives the *default variant*:
   the numbers the notebooks have always used for their exercises (B-D = 1,
-  C-G = 7, h(J) = 4, 30° → −15° in 3 s, ...), so the committed notebooks and
-  their checked outputs stay as they are.  The lecture's own worked examples
-  stay in :mod:`lecturekit.examples` and are never an exercise's data.
+  C-G = 7, 30° → −15° in 3 s, ...), so the committed notebooks and
+  their checked outputs stay as they are.  Where those numbers were already
+  on screen before the exercise (notebook 04's h(J) = 4 gave the lecture's
+  own f(N) = 14 and path A-E-I-J-N; notebook 05's map was the one its table
+  counts), the default is a changed edge (I-J = 5) or a map of its own.
+  The lecture's own worked examples stay in :mod:`lecturekit.examples` and
+  are never an exercise's data.
 * **Grading**: nbgrader runs a submission with ``LECTUREKIT_STUDENT`` set to
   the submitting student's id (the shipped ``nbgrader_config.py`` does this),
   so the autograder grades the variant that student saw.
@@ -154,8 +158,11 @@ WORKSPACE = {
     "goal": (9.8, 3.2),
 }
 
-#: Notebook 05's bracket map (the default variant of exercises 05.1 and 05.2).
+#: Notebook 05's bracket map (its worked example; the variants are drawn around it).
 BRACKET = dict(rows=15, cols=25, wall_col=14, top=3, bottom=11, arm=4, start=(7, 2), goal=(7, 22))
+#: The default variant of exercises 05.1 and 05.2: not notebook 05's own map, whose table
+#: already shows A*'s expansions with every heuristic.
+DEFAULT_BRACKET = dict(BRACKET, wall_col=13, top=2, bottom=11, arm=5, start=(9, 2), goal=(5, 22))
 
 
 def student_id(student=None, environ: Mapping | None = None) -> str | None:
@@ -416,10 +423,9 @@ class Variant:
         from lecturekit.search import astar, check_heuristic
 
         g = examples.astar_an().graph
-        if self.is_default:
-            changed = g.copy()
-            changed.set_heuristic({"J": 4})
-            return GraphExercise(changed, "A", "N", "h(J) = 4 instead of 2", step=5, node="N")
+        if self.is_default:  # the lecture's f(N) = 14 and A-E-I-J-N are on screen: not those
+            return GraphExercise(_edge_change(g, "I", "J", 5), "A", "N", "I-J costs 5 instead of 3",
+                                 step=5, node="N")
         lecture = astar(g, "A", "N")
 
         def ok(change):
@@ -442,7 +448,7 @@ class Variant:
     def bracket_map(self) -> GridExercise:
         """05.1-05.2: an 8-connected map with a bracket-shaped wall; count A*'s work, beat Euclidean."""
         if self.is_default:
-            return _bracket(**BRACKET)
+            return _bracket(**DEFAULT_BRACKET)
         from lecturekit.search import astar
 
         default = _bracket(**BRACKET)
@@ -524,9 +530,20 @@ class Variant:
 
     # ------------------------------------------------------------------ notebook 07
     def cubic_time(self) -> MoveAt:
-        """07.1: θ, θ̇, θ̈ of the lecture's move 20° → 68° in 4 s at time ``t``."""
-        t = 3 if self.is_default else self._dice("07.1").choice([0.5, 1.5, 2.5, 3.5])
-        return MoveAt(20, 68, 4, t)
+        """07.1: θ, θ̇, θ̈ of a rest-to-rest move at time ``t``.
+
+        Never the lecture's move 20° → 68° in 4 s: notebook 07 tabulates that one
+        every half second and its explorer starts on it (so the default is not the
+        old t = 3 s of that move either).
+        """
+        if self.is_default:
+            return MoveAt(10, 55, 3, 1)
+        d = self._dice("07.1")
+        theta0 = d.choice(range(-30, 45, 5))
+        delta = d.choice([k for k in range(-60, 65, 5) if abs(k) >= 20])
+        tf = d.choice([2, 3, 5, 6])
+        t = d.choice([x for x in (0.5, 1, 1.5, 2.5, 3, 4, 5) if x < tf])
+        return MoveAt(theta0, theta0 + delta, tf, t)
 
     def cubic_move(self) -> Move:
         """07.2-07.3: a rest-to-rest move; its coefficients and its peak velocity."""
