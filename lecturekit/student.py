@@ -68,6 +68,18 @@ Usage (from the repository root)::
     python -m lecturekit.student                  # notebooks/*.ipynb -> student/
     python -m lecturekit.student notebooks/03_astar_s_to_g.ipynb --out handout/
     python -m lecturekit.student --mark-up --auto notebooks/0*.ipynb   # add nbgrader metadata in place
+    python -m lecturekit.student --course ../course   # the whole course as students get it
+
+The course as students get it
+-----------------------------
+:func:`make_course` (``--course DIR``) writes what a student repository or
+branch holds, for Binder and nbgitpuller links that must not open the
+instructor notebooks: the student copies in ``notebooks/`` (with the
+content licence), the library without the answer key
+(``lecturekit/answers.py`` stays behind), the student environment
+(``environment.txt``, ``constraints.txt``, ``binder/``), ``pyproject.toml``,
+``LICENSE`` and a short README for students.  No tests, no benchmarks, no
+``nbgrader_config.py``.
 """
 
 from __future__ import annotations
@@ -81,8 +93,9 @@ import nbformat
 
 from lecturekit.errors import InvalidInputError
 
-__all__ = ["strip_solutions", "strip_region", "make_student_copy", "make_student_copies", "mark_up",
-           "mark_up_file", "main", "BEGIN", "END", "BEGIN_HIDDEN", "END_HIDDEN", "CODE_STUB", "TEXT_STUB"]
+__all__ = ["strip_solutions", "strip_region", "make_student_copy", "make_student_copies", "make_course",
+           "mark_up", "mark_up_file", "main", "BEGIN", "END", "BEGIN_HIDDEN", "END_HIDDEN", "CODE_STUB",
+           "TEXT_STUB"]
 
 BEGIN = "### BEGIN SOLUTION"
 END = "### END SOLUTION"
@@ -188,6 +201,64 @@ def make_student_copies(paths, out_dir) -> list[pathlib.Path]:
     return [make_student_copy(p, out_dir) for p in paths]
 
 
+# ---------------------------------------------------------------------- the course as students get it
+#: What a student tree takes from the repository as it is (the notebooks are made, not copied).
+COURSE_FILES = ("pyproject.toml", "environment.txt", "constraints.txt", "LICENSE",
+                "binder/requirements.txt", "notebooks/LICENSE.md")
+#: Left out of the student tree's lecturekit/: the answer key.
+NOT_FOR_STUDENTS = ("answers.py",)
+
+STUDENT_README = """# {title}: the course notebooks
+
+Your copies of the course notebooks: every exercise is open, and each checker
+tells you what is right or wrong when you answer (it never gives the answer).
+
+Work through `notebooks/` in order, starting with `00_start_here.ipynb`.
+
+On your own computer (Python 3.10 to 3.13), from this folder:
+
+```bash
+python3 -m venv .venv && .venv/bin/pip install -r environment.txt && .venv/bin/jupyter lab notebooks/
+```
+
+(On Windows: `py -m venv .venv`, then `.venv\\Scripts\\python -m pip install -r environment.txt`
+and `.venv\\Scripts\\python -m jupyter lab notebooks`.)
+
+The code is under the MIT licence (`LICENSE`), the notebooks' text and exercises under
+CC BY 4.0 (`notebooks/LICENSE.md`).
+"""
+
+
+def make_course(root, out_dir) -> pathlib.Path:
+    """Write the course as students get it into ``out_dir`` (see the module's notes); return it.
+
+    ``root`` is the repository (the folder with ``notebooks/`` and ``lecturekit/``).
+    ``out_dir`` must not be inside ``root``'s ``notebooks/`` or ``lecturekit/``.
+    """
+    import shutil
+
+    root, out = pathlib.Path(root).resolve(), pathlib.Path(out_dir).resolve()
+    notebooks = sorted((root / "notebooks").glob("[0-9][0-9]_*.ipynb"))
+    if not notebooks or not (root / "lecturekit").is_dir():
+        raise InvalidInputError(f"make_course: {root} has no notebooks/NN_*.ipynb or lecturekit/; "
+                                "pass the repository's root folder")
+    for inside in ("notebooks", "lecturekit"):
+        if out == root / inside or (root / inside) in out.parents:
+            raise InvalidInputError(f"make_course: {out} is inside {root / inside}; "
+                                    "write the course somewhere else (e.g. ../course)")
+    make_student_copies(notebooks, out / "notebooks")
+    for name in COURSE_FILES:
+        if (root / name).exists():
+            (out / name).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(root / name, out / name)
+    if (out / "lecturekit").exists():
+        shutil.rmtree(out / "lecturekit")
+    shutil.copytree(root / "lecturekit", out / "lecturekit",
+                    ignore=shutil.ignore_patterns("__pycache__", "*.pyc", *NOT_FOR_STUDENTS))
+    (out / "README.md").write_text(STUDENT_README.format(title="lecturekit"), encoding="utf-8")
+    return out
+
+
 # ---------------------------------------------------------------------- nbgrader mark-up
 _TEST_LINE = re.compile(r"^\s*#\s*TEST\b(?:\D*?(\d+(?:\.\d+)?)\s*points?)?", re.IGNORECASE)
 _READONLY_LINE = re.compile(r"^\s*(?:#\s*READONLY\b|<!--\s*READONLY\s*-->)", re.IGNORECASE)
@@ -288,12 +359,18 @@ def main(argv=None) -> int:
     parser.add_argument("notebooks", nargs="*", help="notebooks (default: notebooks/*.ipynb)")
     parser.add_argument("--out", default=None,
                         help="folder to write to (default: student/; with --mark-up: in place)")
+    parser.add_argument("--course", metavar="DIR", default=None,
+                        help="write the whole course as students get it (student copies, the library "
+                             "without the answer key, the student environment, Binder) into DIR")
     parser.add_argument("--mark-up", action="store_true",
                         help="add nbgrader cell metadata from the markers instead of writing copies")
     parser.add_argument("--auto", action="store_true",
                         help="with --mark-up: also mark check cells after solutions as tests and "
                              "exercise headings as read-only")
     args = parser.parse_args(argv)
+    if args.course:
+        print(f"wrote the student course to {make_course('.', args.course)}")
+        return 0
     paths = [pathlib.Path(p) for p in args.notebooks] or sorted(pathlib.Path("notebooks").glob("*.ipynb"))
     if not paths:
         print("no notebooks found: run from the repository root or name them", file=sys.stderr)
