@@ -89,7 +89,9 @@ def dijkstra_af() -> Example:
 def astar_sg(admissible: bool = False) -> Example:
     """A* on S..G as the lecture gives it (h(D) = 6 overestimates the true 2).
 
-    ``admissible=True`` uses h(D) = 2 instead, which gives the same trace.
+    ``admissible=True`` uses h(D) = 2 instead: the same expansions and the same
+    path, but not the same trace (f(D) = 5 + 2 = 7 ties B's 7, and D, the larger
+    g, stands ahead of B on OPEN from step 3 on).
     """
     admissible = boolean("admissible", admissible,
                          "pass admissible=True for h(D) = 2, or False for the lecture's h(D) = 6")

@@ -357,3 +357,67 @@ def test_06_benefits_the_gain_grows_with_the_map(drives):
     lite_changes = [c for _, c in ratios["dstar_lite"]]
     assert 0.8 <= lite_changes[0] <= 1.25 and all(c > 1 for c in lite_changes[1:]) and lite_changes[-1] > 3
     assert all(c < 1 for _, c in ratios["dstar"])
+
+
+# ------------------------------------------------------------------ 06: section 9, one change at a time
+def _wall_world(seed, n=60, density=0.10):
+    rng = np.random.default_rng(seed)
+    occupancy = rng.random((n, n)) < density
+    robot, goal = (n // 2, 1), (n // 2, n - 2)
+    occupancy[robot] = occupancy[goal] = False
+    return GridMap(occupancy, 4), robot, goal
+
+
+def _wall_across(grid, path, d, k):
+    (r0, c0), (r, c) = path[d - 1], path[d]
+    across = (c - c0, r - r0)
+    cells = [(r + i * across[0], c + i * across[1]) for i in range(-(k // 2), k - k // 2)]
+    return [cell for cell in cells if grid.in_bounds(cell) and cell not in (path[0], path[-1])]
+
+
+def _one_change(seed, d, k):
+    from lecturekit.search import DStarLite
+
+    grid, robot, goal = _wall_world(seed)
+    lite = DStarLite(grid, robot, goal)
+    path = lite.plan().path
+    lite.set_blocked(_wall_across(grid, path, d, k))
+    repair = lite.replan()
+    fresh = astar(lite.map, robot, goal)
+    assert math.isclose(repair.cost, fresh.cost), (seed, d, k)
+    return repair.expansions, fresh.expansions
+
+
+def test_06_section_9_where_the_change_happens():
+    """06, section 9: a k-cell wall d steps ahead of the robot on six 60 x 60 maps. One blocked cell
+    costs D* Lite less than a fresh A* at every distance; for the 21-cell wall A*'s work grows steadily
+    with d, D* Lite's is largest right in front of the robot (more than four times A*'s at d = 2) and
+    less than A*'s next to the goal (d = 55); the 7-cell wall also costs D* Lite more than A* at d = 2."""
+    distances, walls = (2, 10, 20, 30, 40, 55), (1, 7, 21)
+    work = {(d, k): np.sum([_one_change(seed, d, k) for seed in range(1, 7)], axis=0)
+            for k in walls for d in distances}
+    ratio = {key: lite / fresh for key, (lite, fresh) in work.items()}
+    assert all(ratio[d, 1] < 1 for d in distances), [ratio[d, 1] for d in distances]
+    big_astar = [work[d, 21][1] for d in distances]
+    assert all(a < b for a, b in zip(big_astar, big_astar[1:])), big_astar
+    big_lite = [work[d, 21][0] for d in distances]
+    assert max(big_lite) == big_lite[0], big_lite
+    assert ratio[2, 21] > 4 and ratio[55, 21] < 1
+    assert ratio[2, 7] > 1
+
+
+# ------------------------------------------------------- 07: the exercises' moves are not on screen
+def test_07_exercise_moves_are_not_the_ones_the_notebook_shows():
+    """07: the exercises work on moves the notebook does not show: never the lecture's 20° → 68° in
+    4 s (tabulated every 0.5 s in section 5, the TrajectoryExplorer's first move) nor section 8's via
+    points 20, 50, 68 at 0, 2, 4 s (the explorer's via-point boxes)."""
+    from lecturekit.exercises import variant
+
+    lecture = (20, 68, 4)
+    for student in [None] + [f"student{i}" for i in range(60)]:
+        v = variant(student, environ={})
+        m = v.cubic_time()
+        assert tuple(m[:3]) != lecture and 0 < m.t < m.tf, (student, m)
+        assert tuple(v.cubic_move()) != lecture, student
+        via = v.via_points()
+        assert (list(via.angles), list(via.times)) != ([20, 50, 68], [0, 2, 4]), student

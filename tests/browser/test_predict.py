@@ -1,10 +1,12 @@
 """Predict mode in a real JupyterLab: click a wrong candidate, then the right one; Tab and Enter.
 
-No course notebook has a predict-mode stepper yet, so the test writes a small
-one into the server's temporary root.  A wrong candidate shows its message
-and leaves the step; the right one advances it; both within the latency
-target of the other browser tests.  The candidates are stock ipywidgets
-Buttons: Tab reaches them, Enter and Space press them.
+First in notebook 00 as a student opens it (its predict-mode stepper on A* S..G,
+after the notebook's own two guesses), then on a small notebook the test writes
+into the server's temporary root, which steps a whole trace by mouse and by
+keyboard.  A wrong candidate shows its message and leaves the step; the right
+one advances it; both within the latency target of the other browser tests.
+The candidates are stock ipywidgets Buttons: Tab reaches them, Enter and Space
+press them.
 """
 
 from __future__ import annotations
@@ -176,3 +178,34 @@ def test_predict_candidates_by_keyboard(predict_page):
             "([root, k]) => root.querySelector('.lk-step-sentence').innerText.trim()"
             ".startsWith('step ' + k + ':')", arg=[stepper.element_handle(), k + 1])
     stepper.locator(".lk-predict-score").filter(has_text="4 right first time of 4 asked").wait_for()
+
+
+def test_predict_in_notebook_00_as_shipped(browser, lab):
+    """Notebook 00's predict-mode stepper: a wrong candidate (message, same step), then the right one."""
+    context = browser.new_context(viewport={"width": 1280, "height": 1000})
+    page = context.new_page()
+    page.set_default_timeout(60_000)
+    try:
+        open_and_run_all(page, lab_url(lab, "00_start_here.ipynb"))
+        page.wait_for_selector(".lk-search-stepper .lk-predict-candidate")
+        stepper = page.locator(".lk-search-stepper", has=page.locator(".lk-predict-candidate")).first
+        stepper.scroll_into_view_if_needed()
+        sg = examples.astar_sg()
+        predictor = Predictor(astar(sg.graph, sg.start, sg.goal, trace=True).trace)
+        k = sentence_step(stepper)
+        assert k == 1  # the notebook's own cells guessed S (right) and G (wrong) already
+        handle = stepper.element_handle()
+        q = predictor.question(k)
+        wrong = next(n for n in q.candidates if n not in q.legal)
+        ms = [page.evaluate(CLICK_AND_WAIT, [handle, wrong, "feedback", ""])]
+        assert q.judge(wrong).message in stepper.locator(".lk-predict-feedback").inner_text()
+        assert sentence_step(stepper) == k
+        after = predictor.question(k + 1)
+        ms.append(page.evaluate(CLICK_AND_WAIT, [handle, q.answer, "step",
+                                                 " ".join(after.candidates) if after else ""]))
+        assert sentence_step(stepper) == k + 1
+        stepper.locator(".lk-predict-feedback .lk-feedback-right").wait_for()
+        REPORT.append(f"predict mode in notebook 00: wrong {ms[0]:.0f} ms, right {ms[1]:.0f} ms")
+        assert max(ms) < 1000
+    finally:
+        context.close()
