@@ -11,9 +11,11 @@
                    cursor (``goto(k)``, ``next()``, ``prev()``) for steppers
 ``DStar``          Stentz's D* (1994): replanning as arc costs change
 ``DStarLite``      Koenig & Likhachev's D* Lite (2002)
+``Algorithm``      the algorithms' names, one enum (``Algorithm.ASTAR == "astar"``)
 =================  ============================================================
 """
 
+from lecturekit.search.algorithms import Algorithm
 from lecturekit.search.astar import HeuristicReport, HeuristicWarning, astar, check_heuristic
 from lecturekit.search.dijkstra import DijkstraTable, dijkstra, dijkstra_table
 from lecturekit.search.replan import DStar, DStarLite, ReplanTrace
@@ -24,5 +26,5 @@ from lecturekit.search.uninformed import bfs, dfs, wavefront
 __all__ = [
     "bfs", "dfs", "wavefront", "dijkstra", "dijkstra_table", "DijkstraTable", "astar",
     "check_heuristic", "HeuristicReport", "HeuristicWarning", "SearchResult", "Trace",
-    "SearchState", "Event", "Replay", "DStar", "DStarLite", "ReplanTrace",
+    "SearchState", "Event", "Replay", "DStar", "DStarLite", "ReplanTrace", "Algorithm",
 ]
