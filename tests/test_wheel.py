@@ -22,7 +22,7 @@ network:
    kernel started from that same interpreter; an extra first cell checks that
    the kernel's lecturekit is the wheel's.
 
-Every subprocess shares one time budget (``BUDGET_S``); a run takes about 15 s.
+Every subprocess shares one time budget (``BUDGET_S``); a run takes 15 to 50 s (more on a loaded machine).
 """
 
 import importlib.util
@@ -45,7 +45,7 @@ ROOT = pathlib.Path(__file__).resolve().parents[1]
 PACKAGE = ROOT / "lecturekit"
 NOTEBOOK = ROOT / "notebooks" / "00_start_here.ipynb"
 DATA_FILES = ("lecturekit/data/lecture_examples.json",)
-BUDGET_S = 60  # hard cap for the whole module (a guard against a hung kernel); a run takes about 15 s
+BUDGET_S = 240  # hard cap for the whole module (a guard against a hung kernel); a run takes 15 to 50 s
 
 _CLOCK = {"start": None}  # set when the module fixture starts, not at collection
 
