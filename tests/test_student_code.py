@@ -966,3 +966,12 @@ def test_grid_problem_refuses_bad_input_by_name(grid, kwargs, message):
 
     with pytest.raises(InvalidInputError, match=message):
         grid_problem(GridMap.from_text(GRID8) if grid is None else grid, **kwargs)
+
+
+def test_an_infinite_value_ties_only_itself():
+    """A g or a path cost of inf must never pass for a finite one (the relative tolerance was inf)."""
+    from lecturekit.exercises.legality import tied
+
+    assert tied(math.inf, math.inf) and not tied(math.inf, 5.0) and not tied(5.0, math.inf)
+    assert not tied(-math.inf, math.inf) and not tied(math.nan, math.nan)
+    assert tied(0.1 + 0.2, 0.3) and not tied(1.0, 1.0 + 1e-6)

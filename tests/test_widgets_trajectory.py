@@ -322,3 +322,38 @@ def test_check_environment_reports_a_broken_front_end_with_its_fix():
     fake["jupyterlab_widgets"], fake["ipywidgets"] = "3.0.17", "7.8.5"
     names = [p.name for p in check_environment(fake.get).problems]
     assert "ipywidgets" in names and "JupyterLab 4 and ipywidgets" in names
+
+
+# ---------------------------------------------------------------------- the server, not only the kernel
+def test_the_server_environment_is_read_from_its_process():
+    import subprocess
+    import sys
+    import time
+
+    from lecturekit.widgets.envcheck import server_environment
+
+    here = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(30)"])
+    try:
+        time.sleep(0.3)
+        found = server_environment(here.pid)
+        assert found is not None and found.prefix == sys.prefix
+        assert found.version_of("ipywidgets") is not None  # this environment has it
+    finally:
+        here.kill()
+    assert server_environment(10**9) is None          # no such process
+    assert server_environment(1) is None or server_environment(1).prefix  # init is not Python: None
+
+
+def test_a_server_in_another_environment_is_checked_there():
+    from lecturekit.widgets.envcheck import ServerEnvironment, check_environment
+
+    hub = ServerEnvironment("/opt/hub", {"jupyterlab": "4.2.0", "ipywidgets": "8.1.5"})
+    report = check_environment(server=hub)
+    assert not report.ok  # the kernel's own jupyterlab_widgets does not help a server without one
+    bad = [i for i in report.items if not i.ok]
+    assert [i.name for i in bad] == ["widget front-end (jupyterlab_widgets), in the server's environment"]
+    assert "install it in /opt/hub" in bad[0].fix and "restart the Jupyter server" in bad[0].fix
+    fine = ServerEnvironment("/opt/hub", {"jupyterlab": "4.2.0", "ipywidgets": "8.1.5",
+                                          "jupyterlab_widgets": "3.0.13"})
+    assert check_environment(server=fine).ok
+    assert check_environment(server=None)["Jupyter server"].found.startswith("not found")

@@ -57,9 +57,15 @@ TIE = 1e-9
 
 
 def tied(a: float, b: float) -> bool:
-    """True if ``a`` and ``b`` are equal up to rounding (relative 1e-9)."""
+    """True if ``a`` and ``b`` are equal up to rounding (relative 1e-9); an infinity ties only itself.
+
+    >>> tied(0.1 + 0.2, 0.3), tied(math.inf, math.inf), tied(math.inf, 5.0), tied(1e300, math.inf)
+    (True, True, False, False)
+    """
     if a == b:
         return True
+    if math.isinf(a) or math.isinf(b):  # (the relative bound below would be inf: anything would tie)
+        return False
     return abs(a - b) <= TIE * max(1.0, abs(a), abs(b))
 
 

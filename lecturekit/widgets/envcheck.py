@@ -9,6 +9,16 @@ match ``ipywidgets`` (ipywidgets 8 ↔ jupyterlab_widgets 3). Each problem comes
 with its fix. A notebook shows the report as a table; ``str(report)`` is the
 same as text.
 
+**The server, not only the kernel.** The widget front-end is loaded by the
+Jupyter *server* (JupyterLab or Notebook 7), which may run from another
+environment than the kernel's (a hub's image, a kernel registered from a
+course venv). The server that starts a kernel tells it its process id
+(``JPY_PARENT_PID``); on Linux its interpreter is then read from
+``/proc/<pid>/cmdline`` and asked for its own package versions, so the
+front-end is checked where it is loaded. Where that cannot be found (another
+operating system, a kernel started by hand), the report says so and checks
+the kernel's packages instead.
+
 The versions differ between machines, so a notebook cell showing the report
 is marked ``NBVAL_IGNORE_OUTPUT``; :attr:`EnvironmentReport.summary` is the
 deterministic part.
@@ -18,12 +28,16 @@ from __future__ import annotations
 
 import html
 import importlib.metadata as metadata
+import json
+import os
 import re
+import subprocess
 import sys
 from collections.abc import Callable
 from typing import NamedTuple
 
-__all__ = ["check_environment", "EnvironmentReport", "CheckItem", "FIX_INSTALL", "FIX_RESTART"]
+__all__ = ["check_environment", "EnvironmentReport", "CheckItem", "ServerEnvironment", "server_environment",
+           "FIX_INSTALL", "FIX_RESTART"]
 
 #: How to install what is missing (from the repository root).
 FIX_INSTALL = "run `pip install -r environment.txt` from the repository root"
@@ -120,6 +134,66 @@ def _backend() -> CheckItem:
     else:
         found = backend
     return CheckItem("matplotlib backend", found, True, "", required=False)
+
+
+#: The packages whose versions are asked of the server's interpreter.
+SERVER_PACKAGES = ("jupyterlab", "notebook", "jupyter_server", "ipywidgets", "jupyterlab_widgets",
+                   "widgetsnbextension")
+
+_ASK = ("import importlib.metadata as m, json, sys\n"
+        "def v(n):\n"
+        "    try:\n"
+        "        return m.version(n)\n"
+        "    except m.PackageNotFoundError:\n"
+        "        return None\n"
+        "print(json.dumps({'prefix': sys.prefix, 'versions': {n: v(n) for n in sys.argv[1:]}}))")
+
+
+class ServerEnvironment(NamedTuple):
+    """Where the Jupyter server that started this kernel runs, and its front-end packages."""
+
+    prefix: str  # its sys.prefix
+    versions: dict  # package -> version (None: not installed there)
+
+    def version_of(self, name: str) -> str | None:
+        return self.versions.get(name)
+
+
+def server_environment(pid: int | None = None, timeout: float = 15.0) -> ServerEnvironment | None:
+    """The environment of the process ``pid`` (default: the Jupyter server that started this
+    kernel, ``JPY_PARENT_PID``), asked of its own interpreter; None where it cannot be found
+    (no such variable, not Linux, not a Python process, or it does not answer in time)."""
+    if pid is None:
+        pid = os.environ.get("JPY_PARENT_PID", "")
+        if not str(pid).isdigit():
+            return None
+    try:
+        argv = open(f"/proc/{int(pid)}/cmdline", "rb").read().split(b"\0")
+    except (OSError, ValueError):
+        return None
+    python = os.fsdecode(argv[0]) if argv and argv[0] else ""
+    if not re.match(r"python[\d.]*(\.exe)?$", os.path.basename(python)):
+        return None  # the server was not started as "python ...": its interpreter is unknown
+    if not os.path.isabs(python):
+        cwd = f"/proc/{int(pid)}/cwd"
+        python = os.path.join(os.path.realpath(cwd), python) if os.sep in python else python
+    try:
+        done = subprocess.run([python, "-I", "-c", _ASK, *SERVER_PACKAGES], capture_output=True,
+                              text=True, timeout=timeout)
+        found = json.loads(done.stdout)
+        return ServerEnvironment(str(found["prefix"]), dict(found["versions"]))
+    except (OSError, subprocess.SubprocessError, ValueError, KeyError, TypeError):
+        return None
+
+
+def _server_item(server: ServerEnvironment | None) -> CheckItem:
+    if server is None:
+        return CheckItem("Jupyter server", "not found from the kernel: its front-end is checked "
+                         "with the kernel's packages below", True, "", required=False)
+    if os.path.realpath(server.prefix) == os.path.realpath(sys.prefix):
+        return CheckItem("Jupyter server", "runs in the kernel's environment", True)
+    return CheckItem("Jupyter server", f"another environment ({server.prefix}): its front-end "
+                     "is checked there", True, "", required=False)
 
 
 def _front_end(version_of: Callable[[str], str | None] = _installed) -> list[CheckItem]:
@@ -226,7 +300,8 @@ class EnvironmentReport:
                 f"<p><b>{html.escape(self.summary)}</b></p></div>")
 
 
-def check_environment(version_of: Callable[[str], str | None] | None = None) -> EnvironmentReport:
+def check_environment(version_of: Callable[[str], str | None] | None = None,
+                      server: ServerEnvironment | None | str = "find") -> EnvironmentReport:
     """Check the kernel's Python, the course packages and the widget front-end.
 
     Parameters
@@ -235,6 +310,10 @@ def check_environment(version_of: Callable[[str], str | None] | None = None) -> 
         ``version_of(distribution) -> version string or None``; default
         :func:`importlib.metadata.version` (None when not installed). Tests
         pass a fake one to see the report of a broken environment.
+    server : ServerEnvironment, None or "find"
+        The Jupyter server's environment, whose packages the front-end rows
+        check; ``"find"`` (the default) asks the server that started this
+        kernel (:func:`server_environment`), None checks the kernel's own.
 
     Returns
     -------
@@ -273,5 +352,23 @@ def check_environment(version_of: Callable[[str], str | None] | None = None) -> 
     items.append(_backend())
     items.append(_package("numpy", version_of=version_of))
     items.append(_package("networkx", version_of=version_of))
-    items.extend(_front_end(version_of))
+    if isinstance(server, str):
+        if server != "find":
+            from lecturekit.errors import InvalidInputError
+
+            raise InvalidInputError(f"server must be a ServerEnvironment, None or 'find', got {server!r}")
+        server = server_environment()
+    items.append(_server_item(server))
+    elsewhere = server is not None and os.path.realpath(server.prefix) != os.path.realpath(sys.prefix)
+    front = _front_end(_readable(server.version_of) if elsewhere else version_of)
+    if elsewhere:  # the fix is made in the server's environment, not in the kernel's
+        there = f"install it in {server.prefix} (the server's environment)"
+        front = [item._replace(name=f"{item.name}, in the server's environment",
+                               fix=item.fix.replace(FIX_INSTALL, there)
+                               .replace(FIX_RESTART, "then restart the Jupyter server and reload the "
+                                        "browser page")
+                               .replace(" (if the Jupyter server runs from another environment, "
+                                        "install jupyterlab_widgets there too)", ""))
+                 for item in front]
+    items.extend(front)
     return EnvironmentReport(items)
