@@ -64,18 +64,20 @@ def key_text(student) -> list[str]:
 # ---------------------------------------------------------------------- variants
 def test_two_students_get_different_numbers():
     a, b = answer_key("ada"), answer_key("grace")
-    differ = [x.exercise.id for x, y in zip(a, b) if format_answer(x.answer) != format_answer(y.answer)
+    with_data = [(x, y) for x, y in zip(a, b) if not callable(x.answer)]  # not the student's own code
+    differ = [x.exercise.id for x, y in with_data if format_answer(x.answer) != format_answer(y.answer)
               or x.note != y.note]
-    assert len(differ) >= 2 * len(EXERCISES) // 3, differ
+    assert len(differ) >= 2 * len(with_data) // 3, differ
     v, w = variant("ada"), variant("grace")
     assert v.cubic_move() != w.cubic_move()                                   # θ0, θf, tf
     assert v.dijkstra_graph().note != w.dijkstra_graph().note                 # a weight
     assert v.proposed_heuristic().heuristic != w.proposed_heuristic().heuristic  # heuristic values
     assert v.bracket_map().note != w.bracket_map().note                       # obstacles
-    # over a few students every exercise with data varies (08.1 is the student's own function)
+    # over a few students every exercise with data varies (not those where the student writes a
+    # function that is right for everybody: 08.1's crossing test, the write-it-yourself searches)
     keys = [answer_key(s) for s in ("ada", "grace", "bob", "carol", "dave")]
     for column in zip(*keys):
-        if column[0].exercise.id != "08.1":
+        if not callable(column[0].answer):
             seen = {(e.note, format_answer(e.answer)) for e in column}
             assert len(seen) >= 2, column[0].exercise.id
 

@@ -79,3 +79,17 @@ def test_the_dijkstra_table_refuses_what_no_screen_shows_and_names_the_way_out()
     table = dijkstra_table(fits, 0)
     assert len(table.rows) == len(table.columns) == MAX_TABLE_NODES
     assert table.rows[-1].values[MAX_TABLE_NODES - 1] == MAX_TABLE_NODES - 1
+
+
+def test_a_grid_report_reads_like_the_dict_it_stands_for():
+    grid = GridMap.from_text("S..#\n.#..\n...G", connectivity=4)
+    report = check_heuristic(grid, grid.goal, "manhattan")
+    as_dict = dict(report.h)
+    assert report.h == as_dict and len(report.h) == len(grid.free_cells) == len(as_dict)
+    assert list(report.h) == sorted(grid.free_cells) and report.h[(0, 0)] == 5
+    assert isinstance(report.h[(0, 0)], int) and isinstance(report.true_cost[(0, 0)], float)
+    assert report.true_cost[(2, 3)] == 0.0 and report.true_cost.get((0, 3), "none") == "none"
+    for missing in [(0, 3), (9, 9), (-1, 0), "S", None]:  # a wall, outside, not a cell
+        assert missing not in report.h
+    table = {c: 2 * h for c, h in report.h.items()}  # a table keeps its own numbers
+    assert check_heuristic(grid, grid.goal, table).h[(0, 0)] == 10

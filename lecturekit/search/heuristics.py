@@ -17,12 +17,13 @@ moves are array comparisons.
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
 
 import numpy as np
 
 from lecturekit.grids import SQRT2
 
-__all__ = ["grid_distances", "grid_heuristic", "grid_checks"]
+__all__ = ["grid_distances", "grid_heuristic", "grid_checks", "CellValues"]
 
 INF = math.inf
 
@@ -81,48 +82,101 @@ def grid_distances(grid, goal) -> np.ndarray:
     return dist
 
 
-def grid_heuristic(grid, goal, heuristic, h, flat: np.ndarray) -> tuple[np.ndarray, list]:
-    """``h`` of each padded flat index in ``flat`` as the search computes it: as an
-    array, and as the list of the numbers themselves (whole numbers stay ints)."""
+def _named(grid, goal, heuristic, flat: np.ndarray) -> np.ndarray:
+    """A named heuristic of each padded flat index in ``flat``, as the search computes it (the
+    same arithmetic as ``GridMap.heuristic_function``; Manhattan and Chebyshev stay whole numbers)."""
+    name = heuristic
+    if name is None or name == "default":
+        name = "manhattan" if grid.connectivity == 4 else "octile"
+    w = grid.shape[1] + 2
+    dr = np.abs(flat // w - 1 - goal[0])
+    dc = np.abs(flat % w - 1 - goal[1])
+    if name == "manhattan":
+        return dr + dc
+    if name == "chebyshev":
+        return np.maximum(dr, dc)
+    if name == "euclidean":  # a correctly rounded root of a whole number: = math.hypot
+        return np.sqrt((dr * dr + dc * dc).astype(float))
+    if name == "octile":
+        k = SQRT2 - 1.0
+        return np.where(dr > dc, dr + k * dc, dc + k * dr)
+    return np.zeros(flat.size)  # "zero"
+
+
+def grid_heuristic(grid, goal, heuristic, h, flat: np.ndarray, as_list: bool = True):
+    """``h`` of each padded flat index in ``flat`` as the search computes it: as a float
+    array, and (``as_list``) as the list of the numbers themselves (whole numbers stay ints)."""
     if heuristic is None or isinstance(heuristic, str):
-        name = heuristic
-        if name is None or name == "default":
-            name = "manhattan" if grid.connectivity == 4 else "octile"
-        w = grid.shape[1] + 2
-        dr = np.abs(flat // w - 1 - goal[0])
-        dc = np.abs(flat % w - 1 - goal[1])
-        if name == "manhattan":
-            values = dr + dc  # (whole numbers, as the search's)
-        elif name == "chebyshev":
-            values = np.maximum(dr, dc)
-        elif name == "euclidean":  # a correctly rounded root of a whole number: = math.hypot
-            values = np.sqrt((dr * dr + dc * dc).astype(float))
-        elif name == "octile":
-            k = SQRT2 - 1.0
-            values = np.where(dr > dc, dr + k * dc, dc + k * dr)
-        else:  # "zero"
-            values = np.zeros(flat.size)
-        return values.astype(float), values.tolist()
+        values = _named(grid, goal, heuristic, flat)
+        return values.astype(float), (values.tolist() if as_list else None)
     numbers = [h(i) for i in flat.tolist()]  # a table or a function: cell by cell
-    return np.array(numbers, dtype=float), numbers
+    return np.array(numbers, dtype=float), (numbers if as_list else None)
+
+
+def _number(x):
+    """A numpy scalar as the Python number it holds (anything else as it is)."""
+    return x.item() if isinstance(x, np.generic) else x
+
+
+class CellValues(Mapping):
+    """``{(row, col): value}`` over a grid's free cells, read from arrays when asked.
+
+    What ``check_heuristic`` returns as ``report.h`` and ``report.true_cost``
+    on a grid: a read-only mapping that compares equal to the dict it stands
+    for, without building that dict (on a 1000² map its 750 000 entries cost
+    more than the whole check).  Values come out as Python numbers (whole
+    numbers stay ints where the heuristic gave ints).
+    """
+
+    __slots__ = ("_flat", "_values", "_position", "_shape")
+
+    def __init__(self, flat: np.ndarray, values, position: np.ndarray, shape) -> None:
+        self._flat, self._values, self._position, self._shape = flat, values, position, shape
+
+    def _at(self, i: int) -> tuple[int, int]:
+        w = self._shape[1] + 2
+        return int(self._flat[i] // w - 1), int(self._flat[i] % w - 1)
+
+    def __getitem__(self, cell):
+        try:
+            r, c = cell
+            inside = 0 <= r < self._shape[0] and 0 <= c < self._shape[1]
+        except (TypeError, ValueError):
+            raise KeyError(cell) from None
+        i = self._position[(int(r) + 1) * (self._shape[1] + 2) + int(c) + 1] if inside else -1
+        if i < 0:
+            raise KeyError(cell)
+        return _number(self._values[i])
+
+    def __iter__(self):
+        w = self._shape[1] + 2
+        return zip((self._flat // w - 1).tolist(), (self._flat % w - 1).tolist())
+
+    def __len__(self) -> int:
+        return int(self._flat.size)
+
+    def __repr__(self) -> str:
+        return f"<{len(self)} cells: {{(row, col): value}}>"
 
 
 def grid_checks(grid, goal, heuristic, h):
     """``(h, true_cost, overestimates, inconsistent)`` as :class:`HeuristicReport` holds them."""
     flat, bits = _padded(grid)
-    w = grid.shape[1] + 2
-    cells = list(zip((flat // w - 1).tolist(), (flat % w - 1).tolist()))
-    hv, h_list = grid_heuristic(grid, goal, heuristic, h, flat)
+    position = np.full(bits.size, -1)
+    position[flat] = np.arange(flat.size)
+    named = heuristic is None or isinstance(heuristic, str)
+    hv, numbers = grid_heuristic(grid, goal, heuristic, h, flat, as_list=not named)
+    raw_h = _named(grid, goal, heuristic, flat) if named else numbers  # the numbers as h gave them
     dist = grid_distances(grid, goal)
     true = dist[flat]
-    true_list = true.tolist()
+    h_map = CellValues(flat, raw_h, position, grid.shape)
+    true_map = CellValues(flat, true, position, grid.shape)
+    cell = h_map._at
     over = np.flatnonzero((hv > true + 1e-9) & (true < INF)).tolist()
-    overestimates = [(cells[i], h_list[i], true_list[i]) for i in over]
+    overestimates = [(cell(i), _number(raw_h[i]), true[i].item()) for i in over]
     # every open move u -> v with h(u) > c(u, v) + h(v), in the order of u, then of its moves
     h_pad = np.zeros(bits.size)
     h_pad[flat] = hv
-    position = np.full(bits.size, -1)
-    position[flat] = np.arange(flat.size)
     moves = _moves(grid)
     bad = np.zeros((flat.size, len(moves)), dtype=bool)
     open_moves = bits[flat]
@@ -132,5 +186,5 @@ def grid_checks(grid, goal, heuristic, h):
     for i, k in zip(*(a.tolist() for a in np.nonzero(bad))):
         _, offset, cost = moves[k]
         j = position[flat[i] + offset]
-        inconsistent.append((cells[i], cells[j], cost, h_list[i], h_list[j]))
-    return dict(zip(cells, h_list)), dict(zip(cells, true_list)), overestimates, inconsistent
+        inconsistent.append((cell(i), cell(j), cost, _number(raw_h[i]), _number(raw_h[j])))
+    return h_map, true_map, overestimates, inconsistent
