@@ -11,85 +11,17 @@ checker then also runs its wrong variants to name the mistake.
 from __future__ import annotations
 
 import argparse
-import heapq
-import math
 import statistics
 import time
-from collections import deque
 
+from lecturekit.answers import key_best_first as student_best_first  # the key's own code, written
+from lecturekit.answers import key_bfs as student_bfs  # as a student writes it
+from lecturekit.answers import key_cubic as student_cubic
+from lecturekit.answers import key_dfs as student_dfs
 from lecturekit.exercises import check_cubic, check_search, mutants
 from lecturekit.exercises.problems import search_problems
 
 TARGET = 2.0
-
-
-def _back(parent, node):
-    path = [node]
-    while parent[path[-1]] is not None:
-        path.append(parent[path[-1]])
-    return path[::-1]
-
-
-def student_best_first(problem):
-    """Dijkstra / A* as a student writes it: dicts and a heap, pushes recorded."""
-    start, goal = problem.start, problem.goal
-    g, parent, closed = {start: 0.0}, {start: None}, set()
-    heap, n = [(problem.h(start), 0, start)], 1
-    problem.push(start, 0.0)
-    while heap:
-        _, _, u = heapq.heappop(heap)
-        if u in closed:
-            continue
-        closed.add(u)
-        problem.expand(u)
-        if u == goal:
-            return _back(parent, u)
-        for v, cost in problem.neighbors(u):
-            if v not in closed and g[u] + cost < g.get(v, math.inf):
-                g[v] = g[u] + cost
-                parent[v] = u
-                heapq.heappush(heap, (g[v] + problem.h(v), n, v))
-                n += 1
-                problem.push(v, g[v])
-    return None
-
-
-def student_bfs(problem):
-    frontier, parent = deque([problem.start]), {problem.start: None}
-    while frontier:
-        u = frontier.popleft()
-        problem.expand(u)
-        if u == problem.goal:
-            return _back(parent, u)
-        for v, _ in problem.neighbors(u):
-            if v not in parent:
-                parent[v] = u
-                frontier.append(v)
-                problem.push(v)
-    return None
-
-
-def student_dfs(problem):
-    visited = set()
-
-    def go(u):
-        visited.add(u)
-        problem.expand(u)
-        if u == problem.goal:
-            return [u]
-        for v, _ in problem.neighbors(u):
-            if v not in visited:
-                rest = go(v)
-                if rest:
-                    return [u] + rest
-        return None
-
-    return go(problem.start)
-
-
-def student_cubic(theta0, thetaf, tf):
-    d = thetaf - theta0
-    return theta0, 0.0, 3 * d / tf**2, -2 * d / tf**3
 
 
 def timed(fn, repeats: int) -> tuple[float, object]:
