@@ -136,6 +136,12 @@ def notebook(prefix: str) -> str:
     return next(n for n in NOTEBOOKS if n.startswith(prefix))
 
 
+def replay_stepper(page, css: str):
+    """The first stepper of this kind in replay mode: a notebook may show a predict-mode one
+    (with candidate buttons to press) before it (tests/browser/test_predict.py drives those)."""
+    return page.locator(css, has_not=page.locator(".lk-predict-candidate")).first
+
+
 @pytest.mark.parametrize("name", NOTEBOOKS)
 def test_notebook_runs_and_renders_in_jupyterlab(executed, artifacts, name):
     page = executed(name)
@@ -149,7 +155,7 @@ def test_notebook_runs_and_renders_in_jupyterlab(executed, artifacts, name):
 def test_search_stepper_next_and_previous_show_the_trace(executed, artifacts):
     page = executed(notebook("03_"))
     trace = astar(examples.astar_sg().graph, "S", "G", trace=True).trace
-    stepper = page.locator(".lk-search-stepper").first
+    stepper = replay_stepper(page, ".lk-search-stepper")
     stepper.scroll_into_view_if_needed()
     sentence = stepper.locator(".lk-step-sentence")
     first = sentence.inner_text().strip()
@@ -177,7 +183,7 @@ def test_search_stepper_next_and_previous_show_the_trace(executed, artifacts):
 def test_dijkstra_table_stepper_grows_row_by_row_and_is_fast(executed, artifacts):
     page = executed(notebook("02_"))
     table = dijkstra_table(examples.dijkstra_af().graph, "A", goal="F")
-    stepper = page.locator(".lk-dijkstra-stepper").first
+    stepper = replay_stepper(page, ".lk-dijkstra-stepper")
     stepper.scroll_into_view_if_needed()
     if stepper.locator(".lk-first").is_enabled():  # disabled when already at step 0
         stepper.locator(".lk-first").click()
@@ -219,7 +225,7 @@ def test_trajectory_slider_changes_the_plot(executed, artifacts):
 
 def test_a_bad_value_shows_the_message_not_a_traceback(executed):
     page = executed(notebook("05_"))
-    grid = page.locator(".lk-grid-stepper").first
+    grid = replay_stepper(page, ".lk-grid-stepper")
     grid.scroll_into_view_if_needed()
     grid.locator(".lk-map-text textarea").fill("S.x\n..G")
     grid.locator(".lk-apply-map").click()

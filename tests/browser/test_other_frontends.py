@@ -16,7 +16,8 @@ pytestmark = pytest.mark.skipif(STEPPER_NB is None, reason="notebook 02 is missi
 
 
 def _click_next_changes_the_table(page, root_selector: str) -> None:
-    stepper = page.locator(f"{root_selector} .lk-dijkstra-stepper").first
+    stepper = page.locator(f"{root_selector} .lk-dijkstra-stepper",  # the replay one, not predict mode's
+                           has_not=page.locator(".lk-predict-candidate")).first
     stepper.wait_for()
     if stepper.locator(".lk-first").is_enabled():  # disabled when already at step 0
         stepper.locator(".lk-first").click()

@@ -195,6 +195,11 @@ def test_predict_in_notebook_00_as_shipped(browser, lab):
         k = sentence_step(stepper)
         assert k == 1  # the notebook's own cells guessed S (right) and G (wrong) already
         handle = stepper.element_handle()
+        q = predictor.question(k)  # its only wrong candidate is G, whose message is on screen: go on
+        after = predictor.question(k + 1)
+        page.evaluate(CLICK_AND_WAIT, [handle, q.answer, "step", " ".join(after.candidates)])
+        k += 1
+        assert sentence_step(stepper) == k
         q = predictor.question(k)
         wrong = next(n for n in q.candidates if n not in q.legal)
         ms = [page.evaluate(CLICK_AND_WAIT, [handle, wrong, "feedback", ""])]
