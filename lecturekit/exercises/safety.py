@@ -275,11 +275,16 @@ def call_with_limit(fn: Callable, *args: Any, seconds: float | None = DEFAULT_SE
     _local.deadline = deadline
     try:
         try:
+            limit.start_watchdog(sys._getframe())
+            # the clock starts now, not before the set-up: on a busy machine starting the
+            # watchdog can take longer than a short limit, and the student's code must get it all
+            deadline = time.monotonic() + seconds if outer is None else min(time.monotonic() + seconds,
+                                                                            outer)
+            limit.deadline = _local.deadline = deadline
             if alarm:
                 previous_handler = signal.signal(signal.SIGALRM, limit.on_alarm)
                 signal.setitimer(signal.ITIMER_REAL, max(deadline - time.monotonic(), 1e-3),
                                  ALARM_REPEAT)
-            limit.start_watchdog(sys._getframe())
             sys.settrace(limit.tracer)
             try:
                 value = fn(*args, **kwargs)
@@ -362,8 +367,9 @@ class _Limit:
         watchdog.start()
 
     def _watch(self) -> None:
-        if self.stopped.wait(max(self.deadline - time.monotonic(), 0.0)):
-            return
+        while time.monotonic() < self.deadline:  # (the deadline may move once, when the call starts)
+            if self.stopped.wait(max(self.deadline - time.monotonic(), 0.0)):
+                return
         with self.lock:
             if not self.active:
                 return
