@@ -177,6 +177,13 @@ class Replay:
         return f"Replay(at step {self.step} of {self.trace.n_steps}, {self.trace.algorithm})"
 
 
+def _locate(trace, i: int):
+    """The decoded step that holds event ``i`` of ``trace``, and the event's place in it."""
+    bounds = trace._boundaries()
+    k = bisect_right(bounds, i) - 1
+    return trace._step(k), i - bounds[k]
+
+
 class Events(Sequence):
     """A trace's events, decoded a step at a time as they are read.
 
@@ -210,9 +217,8 @@ class Events(Sequence):
             j += n
         if not 0 <= j < n:
             raise IndexError(f"event index {i} is out of range; this trace has {n} events")
-        bounds = self._trace._boundaries()
-        k = bisect_right(bounds, j) - 1
-        return self._trace._step(k).events[j - bounds[k]]
+        step, at = _locate(self._trace, j)
+        return step.events[at]
 
     def __iter__(self):
         for step in self._trace._walk(0, self._trace.n_steps + 1):
@@ -246,8 +252,7 @@ class Sources(Sequence):
     def __getitem__(self, i):
         if isinstance(i, slice):
             return [self[j] for j in range(*i.indices(len(self)))]
-        bounds = self._trace._boundaries()
         if i < 0:
             i += len(self)
-        k = bisect_right(bounds, i) - 1
-        return self._trace._step(k).sources[i - bounds[k]]
+        step, at = _locate(self._trace, i)
+        return step.sources[at]
