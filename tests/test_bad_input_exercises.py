@@ -17,6 +17,7 @@ import pytest
 
 from lecturekit import GridMap, examples
 from lecturekit.errors import InvalidInputError, LecturekitError
+from lecturekit.exercises import safety
 from lecturekit.exercises import search as search_checkers
 from lecturekit.exercises import trajectory as trajectory_checkers
 from lecturekit.exercises.base import Feedback
@@ -268,6 +269,41 @@ def test_call_with_limit_reports_kind_line_and_source():
         call_with_limit(forever, seconds=0)
     with pytest.raises(InvalidInputError, match="fn must be a function"):
         call_with_limit(5)
+
+
+def _stall_before_the_call(monkeypatch, pause):
+    """Make the set-up slow, as a loaded machine does: a pause after the limit is armed."""
+    real = sys.settrace
+
+    def settrace(tracer):
+        real(tracer)
+        if tracer is not None and getattr(tracer, "__name__", "") == "tracer":
+            time.sleep(pause)  # (a builtin: not traced, so not the student's code)
+
+    monkeypatch.setattr(safety.sys, "settrace", settrace)
+
+
+def test_the_clock_starts_with_the_students_code_not_with_the_set_up(monkeypatch):
+    # a set-up slower than the limit (the CI machine under load) must not eat the limit:
+    # a quick function still returns, and a time-out still stops in the student's loop
+    _stall_before_the_call(monkeypatch, 2.5 * LIMIT)
+    assert call_with_limit(lambda x: x + 1, 1, seconds=LIMIT) == 2
+    with pytest.raises(StudentCodeError) as exc:
+        call_with_limit(forever, seconds=LIMIT)
+    first = inspect.getsourcelines(forever)[1]
+    assert exc.value.kind == "timeout" and exc.value.line in (first + 1, first + 2)
+
+
+def test_a_builtin_that_never_returns_is_stopped_after_the_grace():
+    # the tracer never sees a builtin start, so its clock runs from the set-up, plus GRACE
+    if not safety._alarm_usable():
+        pytest.skip("only the alarm (POSIX, main thread, SIGALRM free) interrupts a sleep")
+    began = time.monotonic()
+    with pytest.raises(StudentCodeError) as exc:
+        call_with_limit(time.sleep, 30, seconds=LIMIT)
+    assert exc.value.kind == "timeout"
+    took = time.monotonic() - began
+    assert LIMIT + safety.GRACE <= took + 1e-3 and took < 10  # stopped, long before 30 s
 
 
 def test_a_student_function_that_swallows_exceptions_is_still_stopped():

@@ -22,6 +22,10 @@ package's, when the student's own frame is there).
 
 How the time limit works
 ------------------------
+* **The clock starts with the student's code**: at the tracer's first event
+  (the call of ``fn``), not when the limit is set up, so a busy machine
+  cannot spend the limit on the set-up, and a time-out always stops inside
+  the student's code, where it can name the line.
 * **A tracer** (:func:`sys.settrace`) is installed for the call and checks the
   clock every :data:`CHECK_EVERY` trace events (function calls and lines).
   Once the deadline has passed it raises an internal exception derived from
@@ -104,6 +108,7 @@ from lecturekit._validate import positive as _positive
 from lecturekit.errors import InvalidInputError
 
 __all__ = ["call_with_limit", "StudentCodeError", "DEFAULT_SECONDS", "CHECK_EVERY", "ALARM_REPEAT",
+           "GRACE",
            "student_frame", "time_limit"]
 
 #: The time limit checkers use when they are not given one, in seconds.
@@ -113,6 +118,8 @@ DEFAULT_SECONDS = 2.0
 CHECK_EVERY = 500
 #: After the deadline the alarm fires again every this many seconds.
 ALARM_REPEAT = 0.25
+#: A callable the tracer never sees start (a builtin) gets this much longer, at least.
+GRACE = 1.0
 
 _LECTUREKIT = os.path.dirname(os.path.dirname(os.path.abspath(__file__))) + os.sep
 _LIBRARY_DIRS = tuple(sorted({os.path.abspath(p) + os.sep for key in ("stdlib", "platstdlib",
@@ -264,27 +271,18 @@ def call_with_limit(fn: Callable, *args: Any, seconds: float | None = DEFAULT_SE
     """
     _function("fn", fn, "pass the function itself (no brackets)")
     seconds = time_limit(seconds)
-    deadline = time.monotonic() + seconds
     outer = getattr(_local, "deadline", None)
-    if outer is not None:
-        deadline = min(deadline, outer)
-    limit = _Limit(deadline)
+    limit = _Limit(seconds, outer)
     previous_trace = sys.gettrace()
     alarm = _alarm_usable()
     previous_handler = None
-    _local.deadline = deadline
+    _local.deadline = limit.deadline
     try:
         try:
             limit.start_watchdog(sys._getframe())
-            # the clock starts now, not before the set-up: on a busy machine starting the
-            # watchdog can take longer than a short limit, and the student's code must get it all
-            deadline = time.monotonic() + seconds if outer is None else min(time.monotonic() + seconds,
-                                                                            outer)
-            limit.deadline = _local.deadline = deadline
             if alarm:
                 previous_handler = signal.signal(signal.SIGALRM, limit.on_alarm)
-                signal.setitimer(signal.ITIMER_REAL, max(deadline - time.monotonic(), 1e-3),
-                                 ALARM_REPEAT)
+                signal.setitimer(signal.ITIMER_REAL, seconds, ALARM_REPEAT)
             sys.settrace(limit.tracer)
             try:
                 value = fn(*args, **kwargs)
@@ -319,23 +317,55 @@ def call_with_limit(fn: Callable, *args: Any, seconds: float | None = DEFAULT_SE
 
 
 class _Limit:
-    """One call's deadline: the tracer, the watchdog thread and the alarm handler."""
+    """One call's deadline: the tracer, the watchdog thread and the alarm handler.
 
-    def __init__(self, deadline: float) -> None:
-        self.deadline = deadline
+    The clock starts when the student's code does: at the tracer's first event
+    (the call of ``fn``), not when the limit is set up.  On a busy machine the
+    set-up (a thread to start, a signal handler to install) can take longer
+    than a short limit, and the student's code must get all of it; a time-out
+    then always stops *in* the student's code, where it can name the line.
+    Until that first event the deadline is provisional (set-up time plus the
+    limit); a callable that is never traced (a builtin such as ``time.sleep``)
+    is stopped at the provisional deadline plus the limit again (at least
+    :data:`GRACE` s).
+    """
+
+    def __init__(self, seconds: float, outer: float | None) -> None:
+        self.seconds = seconds
+        self.outer = outer
+        self.deadline = self._cap(time.monotonic() + seconds)
+        # for code the tracer never sees (a builtin): the limit again, and at least GRACE s
+        self.grace = self._cap(self.deadline + max(seconds, GRACE))
+        self.started = False
         self.active = True
         self.expired = False
         self.thread = threading.get_ident()
         self.base = None
         self.lock = threading.Lock()
         self.stopped = threading.Event()
+        self.running = threading.Event()
         self.tracer = self._make_tracer()
+
+    def _cap(self, deadline: float) -> float:
+        return deadline if self.outer is None else min(deadline, self.outer)
+
+    def begin(self) -> None:
+        """The student's code has started: the limit counts from now."""
+        self.deadline = self._cap(time.monotonic() + self.seconds)
+        self.started = True
+        _local.deadline = self.deadline  # a call_with_limit nested inside keeps the earlier one
+        self.running.set()
+
+    def due(self, now: float) -> bool:
+        """True once the limit has passed for code that has started (or the grace for code that has not)."""
+        return now >= (self.deadline if self.started else self.grace)
 
     def _make_tracer(self):
         limit = self
         every = CHECK_EVERY
         count = every
         monotonic = time.monotonic
+        here = _Limit.on_alarm.__code__.co_filename  # this module
 
         def tracer(frame, event, arg):
             nonlocal count
@@ -343,6 +373,11 @@ class _Limit:
                 if limit.active:
                     raise _OutOfTime
                 return None
+            if not limit.started:
+                if frame.f_code.co_filename == here:  # the alarm handler and its calls, not the student
+                    return None
+                limit.begin()
+                return tracer
             count -= 1
             if count <= 0:
                 count = every
@@ -367,9 +402,17 @@ class _Limit:
         watchdog.start()
 
     def _watch(self) -> None:
-        while time.monotonic() < self.deadline:  # (the deadline may move once, when the call starts)
-            if self.stopped.wait(max(self.deadline - time.monotonic(), 0.0)):
+        # first the student's code must start (or the grace pass), then the limit must pass;
+        # the deadline moves once, when the code starts, so it is read again on every turn
+        self.running.wait(max(self.grace - time.monotonic(), 0.0))
+        while not self.stopped.is_set():
+            now = time.monotonic()
+            if self.due(now):
+                break
+            if self.stopped.wait(max((self.deadline if self.started else self.grace) - now, 0.0)):
                 return
+        else:
+            return
         with self.lock:
             if not self.active:
                 return
@@ -385,7 +428,7 @@ class _Limit:
                 frame = frame.f_back
 
     def on_alarm(self, signum, frame) -> None:
-        if self.active and time.monotonic() >= self.deadline:
+        if self.active and self.due(time.monotonic()):
             self.expired = True
             raise _OutOfTime
 
@@ -394,6 +437,7 @@ class _Limit:
         # even if the alarm interrupts what follows
         self.active = False
         self.stopped.set()
+        self.running.set()  # (wakes a watchdog still waiting for the start)
 
 
 def _located(exc: BaseException) -> dict:
