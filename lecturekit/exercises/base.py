@@ -37,7 +37,7 @@ from lecturekit._validate import shown as _shown
 from lecturekit.errors import LecturekitError
 
 __all__ = ["Feedback", "CORRECT", "WRONG", "NOT_ANSWERED", "INVALID", "is_unanswered",
-           "not_answered", "invalid", "wrong", "correct", "checker", "shown"]
+           "not_answered", "invalid", "wrong", "correct", "checker", "guard", "shown"]
 
 CORRECT, WRONG, NOT_ANSWERED, INVALID = "correct", "wrong", "not answered", "invalid"
 
@@ -158,16 +158,15 @@ def shown(value) -> str:
     return _shown(value)
 
 
-def checker(fn):
-    """Make ``fn`` (a checker) return "invalid" feedback instead of raising on an answer it cannot read.
+def guard(fn, failed):
+    """``fn`` wrapped so that an unforeseen error inside it returns ``failed(exc, args, kwargs)``.
 
-    A lecturekit error still propagates: it is raised at the door for a bad
-    exercise argument (a table row that does not exist), the notebook
-    author's mistake.  ``KeyboardInterrupt`` propagates too.
+    The one guard of every checker (:func:`checker` here, ``guarded`` for the
+    checkers of a student's own code).  A lecturekit error still propagates:
+    it is raised at the door for a bad exercise argument (a table row that
+    does not exist), the notebook author's mistake.  ``KeyboardInterrupt``
+    propagates too.
     """
-    default = inspect.signature(fn).parameters.get("exercise")
-    fallback = default.default if default is not None and isinstance(default.default, str) else None
-    fallback = fallback or fn.__name__.removeprefix("check_").replace("_", " ")
 
     @functools.wraps(fn)
     def wrapper(*args, **kwargs):
@@ -175,13 +174,25 @@ def checker(fn):
             return fn(*args, **kwargs)
         except LecturekitError:
             raise
-        except Exception as exc:
-            exercise = kwargs.get("exercise") if isinstance(kwargs.get("exercise"), str) else fallback
-            return invalid(exercise, f"this answer could not be checked (reading it failed with "
-                                     f"{type(exc).__name__}); give it in the form the exercise asks "
-                                     "for, with plain numbers and names")
+        except Exception as exc:  # the checker's own failure must not look like the student's
+            return failed(exc, args, kwargs)
 
     return wrapper
+
+
+def checker(fn):
+    """Make ``fn`` (a checker) return "invalid" feedback instead of raising on an answer it cannot read."""
+    default = inspect.signature(fn).parameters.get("exercise")
+    fallback = default.default if default is not None and isinstance(default.default, str) else None
+    fallback = fallback or fn.__name__.removeprefix("check_").replace("_", " ")
+
+    def failed(exc, args, kwargs):
+        exercise = kwargs.get("exercise") if isinstance(kwargs.get("exercise"), str) else fallback
+        return invalid(exercise, f"this answer could not be checked (reading it failed with "
+                                 f"{type(exc).__name__}); give it in the form the exercise asks "
+                                 "for, with plain numbers and names")
+
+    return guard(fn, failed)
 
 
 _MOVED = {"read_number", "whole_value", "TOO_LARGE"}

@@ -8,12 +8,10 @@ failure of the checker itself into "invalid" feedback, never a traceback.
 
 from __future__ import annotations
 
-import functools
 from dataclasses import dataclass, field
 from typing import Any
 
-from lecturekit.errors import LecturekitError
-from lecturekit.exercises.base import INVALID, Feedback
+from lecturekit.exercises.base import INVALID, Feedback, guard
 
 __all__ = ["CodeFeedback", "guarded"]
 
@@ -53,19 +51,10 @@ class CodeFeedback(Feedback):
 def guarded(exercise_of):
     """Turn an unforeseen error inside a checker into "invalid" feedback (a lecturekit error still raises)."""
 
-    def wrap(fn):
-        @functools.wraps(fn)
-        def wrapper(*args, **kwargs):
-            try:
-                return fn(*args, **kwargs)
-            except LecturekitError:
-                raise
-            except Exception as exc:  # the checker's own failure must not look like the student's
-                return CodeFeedback(exercise_of(*args, **kwargs), INVALID,
-                                    f"this function could not be checked (the checker failed with "
-                                    f"{type(exc).__name__}); check that it takes the arguments the "
-                                    "exercise gives and returns the form asked for")
+    def failed(exc, args, kwargs):
+        return CodeFeedback(exercise_of(*args, **kwargs), INVALID,
+                            f"this function could not be checked (the checker failed with "
+                            f"{type(exc).__name__}); check that it takes the arguments the "
+                            "exercise gives and returns the form asked for")
 
-        return wrapper
-
-    return wrap
+    return lambda fn: guard(fn, failed)

@@ -116,14 +116,18 @@ class _Model:
     def g_goal(self):
         return None
 
-    def explain_common(self, u):
-        """The faults every search shares, or None."""
+    def explain_common(self, u, waiting):
+        """The faults every search shares (``waiting``: the nodes it may expand next), or None."""
         if u not in self.adj:
             return "not a node", {}
         if self.found:
             return "after goal", {"goal_step": self.closed.get(self.goal)}
         if self.done:
             return "open empty", {}
+        if u in self.closed:
+            return "expanded again", {"closed_step": self.closed[u]}
+        if u not in waiting:
+            return "not on open", {}
         return None
 
 
@@ -163,14 +167,7 @@ class BestFirstModel(_Model):
         return sorted(tie, key=lambda v: (-self.g[v], self.open[v]))  # the reference's order first
 
     def explain(self, u, pushed=None):
-        common = self.explain_common(u)
-        if common:
-            return common
-        if u in self.closed:
-            return "expanded again", {"closed_step": self.closed[u]}
-        if u not in self.open:
-            return "not on open", {}
-        return "not smallest", {}
+        return self.explain_common(u, self.open) or ("not smallest", {})
 
     def take(self, u) -> None:
         del self.open[u]
@@ -259,13 +256,9 @@ class BreadthModel(_Model):
         return layer
 
     def explain(self, u, pushed=None):
-        common = self.explain_common(u)
+        common = self.explain_common(u, self.frontier)
         if common:
             return common
-        if u in self.closed:
-            return "expanded again", {"closed_step": self.closed[u]}
-        if u not in self.frontier:
-            return "not on open", {}
         least = min(self.depth[v] for v in self.frontier)
         if self.depth[u] > least:
             return "not oldest", {}
@@ -343,14 +336,7 @@ class DepthModel(_Model):
         return out
 
     def explain(self, u, pushed=None):
-        common = self.explain_common(u)
-        if common:
-            return common
-        if u in self.closed:
-            return "expanded again", {"closed_step": self.closed[u]}
-        if u not in self.discovered:
-            return "not on open", {}
-        return "not deepest", {}
+        return self.explain_common(u, self.discovered) or ("not deepest", {})
 
     def take(self, u) -> None:
         forms = set()

@@ -177,6 +177,21 @@ class Replay:
         return f"Replay(at step {self.step} of {self.trace.n_steps}, {self.trace.algorithm})"
 
 
+def _event_index(i, n: int) -> int:
+    """``i`` as an index into ``n`` events (negative counts from the end), or an error naming it."""
+    try:
+        j = i.__index__()
+    except (AttributeError, TypeError):
+        raise InvalidInputError(
+            f"an event index must be a whole number or a slice, got {shown(i)}; "
+            "pass e.g. trace.events[0] or trace.events[2:5]") from None
+    if j < 0:
+        j += n
+    if not 0 <= j < n:
+        raise IndexError(f"event index {i} is out of range; this trace has {n} events")
+    return j
+
+
 def _locate(trace, i: int):
     """The decoded step that holds event ``i`` of ``trace``, and the event's place in it."""
     bounds = trace._boundaries()
@@ -207,17 +222,7 @@ class Events(Sequence):
             if stride != 1 or stop - start <= 64:
                 return [self[j] for j in range(start, stop, stride)]
             return self._trace._events_between(start, stop)
-        try:
-            j = i.__index__()
-        except (AttributeError, TypeError):
-            raise InvalidInputError(
-                f"an event index must be a whole number or a slice, got {shown(i)}; "
-                "pass e.g. trace.events[0] or trace.events[2:5]") from None
-        if j < 0:
-            j += n
-        if not 0 <= j < n:
-            raise IndexError(f"event index {i} is out of range; this trace has {n} events")
-        step, at = _locate(self._trace, j)
+        step, at = _locate(self._trace, _event_index(i, n))
         return step.events[at]
 
     def __iter__(self):
@@ -252,7 +257,5 @@ class Sources(Sequence):
     def __getitem__(self, i):
         if isinstance(i, slice):
             return [self[j] for j in range(*i.indices(len(self)))]
-        if i < 0:
-            i += len(self)
-        step, at = _locate(self._trace, i)
+        step, at = _locate(self._trace, _event_index(i, len(self)))
         return step.sources[at]
