@@ -55,9 +55,10 @@ def best_first(query, rec=None):
 
     while open_heap:
         _, neg_g, _, u = heappop(open_heap)
-        if -neg_g > g[u]:  # an old entry: u was pushed again since, with a smaller g
+        g_u = g[u]
+        if -neg_g > g_u:  # an old entry: u was pushed again since, with a smaller g
             if rec:
-                rec.skip(u, -neg_g, g[u])
+                rec.skip(u, -neg_g, g_u)
             continue
         closed.add(u)
         expanded.append(u)
@@ -69,7 +70,6 @@ def best_first(query, rec=None):
         moves = table.moves[table.kind[u]]
         if rec:
             rec.expand(u, moves)
-        g_u = g[u]
         for d, cost in moves:
             v = u + d  # (a move is an offset from u's number: see MoveTable)
             g_new = g_u + cost
@@ -82,10 +82,11 @@ def best_first(query, rec=None):
                     closed.discard(v)
                     if rec:
                         rec.reopen(v, g_new, h(v), u, g_old)
-                elif rec and g_old == INF:
-                    rec.push(v, g_new, h(v), u)
                 elif rec:
-                    rec.update(v, g_new, h(v), u, g_old)
+                    if g_old == INF:  # the first way to v
+                        rec.push(v, g_new, h(v), u)
+                    else:
+                        rec.update(v, g_new, h(v), u, g_old)
 
     if rec:
         rec.done(goal if found else None, g[goal] if found else None)

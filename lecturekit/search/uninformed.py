@@ -45,8 +45,8 @@ def uninformed(query, lifo: bool, rec=None):
     frontier = deque([start])
     take = frontier.pop if lifo else frontier.popleft  # DFS: the newest; BFS: the oldest
     parent = {start: None}
-    closed = set()
     expanded = []
+    closed = set() if lifo else expanded  # (BFS expands a node once: its expanded list is CLOSED)
     # BFS never puts a node on the frontier twice (a node with a parent has been
     # seen); DFS puts a waiting node on again (the newer entry, deeper in the
     # branch, is the one it will take), so it skips only the closed ones
@@ -58,11 +58,12 @@ def uninformed(query, lifo: bool, rec=None):
 
     while frontier:
         u = take()
-        if lifo and u in closed:  # DFS: an older entry of a node already expanded
-            if rec:
-                rec.skip(u)
-            continue
-        closed.add(u)
+        if lifo:
+            if u in closed:  # DFS: an older entry of a node already expanded
+                if rec:
+                    rec.skip(u)
+                continue
+            closed.add(u)
         expanded.append(u)
         if u == goal:  # the goal is tested when it is expanded
             if rec:
