@@ -33,8 +33,8 @@ RADIUS = 2  # the robot sees every cell within this Euclidean distance
 
 def _planners():
     try:
-        from lecturekit.search.dstar import DStar, DStarLite
-    except ImportError as e:  # the module is not there yet
+        from lecturekit.search.replan import DStar, DStarLite
+    except ImportError as e:  # (an old checkout without the replanners)
         return None, str(e)
     return {"D*": DStar, "D* Lite": DStarLite}, ""
 

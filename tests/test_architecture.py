@@ -5,10 +5,15 @@
 - No module is over 700 lines: a room that outgrows that holds more than its name.
 - The loops a notebook prints as "the algorithm" read as pseudocode: no tuple
   literal of event fields, no local aliases for speed, no scaling arithmetic.
+- Nothing the project ships (library, notebooks, benchmarks) imports from a
+  module kept only for its old name (the README's "Names changed" table): the
+  shims are for users' code, for one release.
 """
 
 import ast
 import inspect
+import json
+import re
 from pathlib import Path
 
 import pytest
@@ -72,3 +77,35 @@ def test_the_printed_listings_read_as_pseudocode(function):
         if isinstance(node, ast.Assign) and isinstance(node.value, ast.Tuple):
             names = [getattr(e, "id", None) or getattr(e, "attr", None) for e in node.value.elts]
             assert not {"heappush", "heappop"} & set(names), "a local alias for speed"
+
+
+OLD_HOMES = ("lecturekit.plotting.search", "lecturekit.widgets.search", "lecturekit.search.dstar")
+SHIMS = {ROOT / "plotting" / "search.py", ROOT / "widgets" / "search.py", ROOT / "search" / "dstar.py"}
+
+
+def _old_home_imports(text: str):
+    homes = "|".join(map(re.escape, OLD_HOMES))
+    pattern = (rf"from\s+({homes})\s+import|import\s+({homes})\b"
+               r"|from\s+lecturekit\.(plotting|widgets|search)\s+import\s+[^\n]*\b(search|dstar)\b")
+    return [m.group(0) for m in re.finditer(pattern, text)]
+
+
+def test_nothing_shipped_imports_an_old_home():
+    project = ROOT.parent
+    found = []
+    for path in [*MODULES, *sorted((project / "benchmarks").glob("*.py"))]:
+        if path not in SHIMS:
+            found += [f"{path.relative_to(project)}: {hit}" for hit in _old_home_imports(path.read_text())]
+    for nb in sorted((project / "notebooks").glob("*.ipynb")):
+        for cell in json.loads(nb.read_text())["cells"]:
+            if cell["cell_type"] == "code":
+                found += [f"{nb.name}: {hit}" for hit in _old_home_imports("".join(cell["source"]))]
+    assert not found, "\n".join(found)
+
+
+def test_the_old_home_check_sees_each_form():
+    assert _old_home_imports("from lecturekit.plotting.search import draw_grid")
+    assert _old_home_imports("from lecturekit.search import dstar")
+    assert _old_home_imports("import lecturekit.widgets.search")
+    assert not _old_home_imports("from lecturekit.search import dijkstra, search_space")
+    assert not _old_home_imports("from lecturekit.search.replan import DStar")

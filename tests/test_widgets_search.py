@@ -8,10 +8,11 @@ import html
 import math
 
 import pytest
+from widget_helpers import SMALL
 
 from lecturekit import Graph, GridMap, examples
 from lecturekit.errors import BlockedCellError, InvalidInputError
-from lecturekit.plotting.search import statuses_for
+from lecturekit.plotting.style import statuses_for
 from lecturekit.search import astar, bfs, dfs, dijkstra, dijkstra_table, wavefront
 from lecturekit.widgets import (
     DijkstraTableStepper,
@@ -20,14 +21,7 @@ from lecturekit.widgets import (
     SearchStepper,
     StepControls,
 )
-from lecturekit.widgets.search import open_rows
-
-SMALL = """
-S....#..
-.##..#.#
-..#.....
-..#.###.
-.....#.G"""
+from lecturekit.widgets.search_stepper import open_rows
 
 
 def classes(w):

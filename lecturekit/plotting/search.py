@@ -1,4 +1,9 @@
-"""Drawing graphs, grids and search states with matplotlib.
+"""Drawing graphs, grids and search states with matplotlib: the old home, kept for one release.
+
+The drawings live in :mod:`lecturekit.plotting.graph`, :mod:`~lecturekit.plotting.grid`,
+:mod:`~lecturekit.plotting.replan` and :mod:`~lecturekit.plotting.style`;
+``from lecturekit.plotting.search import draw_grid`` still works, new code
+imports from :mod:`lecturekit.plotting`.
 
 Nothing here searches: every function draws what it is given — a graph or a
 grid, and optionally a :class:`~lecturekit.search.trace.SearchState` replayed

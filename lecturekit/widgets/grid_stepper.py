@@ -15,7 +15,8 @@ import numpy as np
 from lecturekit._format import number
 from lecturekit._validate import positive, shown
 from lecturekit.errors import BlockedCellError, InvalidInputError
-from lecturekit.plotting.search import draw_grid, status_legend, statuses_for
+from lecturekit.plotting.grid import draw_grid
+from lecturekit.plotting.style import status_legend, statuses_for
 from lecturekit.widgets._controls import PngFigure, StepControls, part, set_quietly
 from lecturekit.widgets.common import (
     ALGORITHMS,

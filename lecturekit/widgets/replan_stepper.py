@@ -15,7 +15,7 @@ import ipywidgets as widgets
 from lecturekit._format import key as key_text
 from lecturekit._format import number
 from lecturekit._validate import boolean, positive
-from lecturekit.plotting.search import draw_replan, replan_flags
+from lecturekit.plotting.replan import draw_replan, replan_flags
 from lecturekit.search.replan.drive import check_scenario, drive, planner_name
 from lecturekit.widgets._controls import PngFigure, StepControls, part, set_quietly
 from lecturekit.widgets.common import (

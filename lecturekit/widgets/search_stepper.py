@@ -13,7 +13,9 @@ import ipywidgets as widgets
 from lecturekit._format import number
 from lecturekit._validate import boolean, integer, shown
 from lecturekit.errors import InvalidInputError, LecturekitError
-from lecturekit.plotting.search import draw_graph, draw_grid, status_legend, statuses_for
+from lecturekit.plotting.graph import draw_graph
+from lecturekit.plotting.grid import draw_grid
+from lecturekit.plotting.style import status_legend, statuses_for
 from lecturekit.widgets._controls import PngFigure, StepControls, part
 from lecturekit.widgets.common import (
     OneTrace,

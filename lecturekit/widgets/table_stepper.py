@@ -15,7 +15,8 @@ import ipywidgets as widgets
 from lecturekit._format import number
 from lecturekit._validate import boolean
 from lecturekit.errors import InvalidInputError
-from lecturekit.plotting.search import draw_graph, statuses_for
+from lecturekit.plotting.graph import draw_graph
+from lecturekit.plotting.style import statuses_for
 from lecturekit.widgets._controls import PngFigure, StepControls, part
 from lecturekit.widgets.common import StateCache, sentence_html
 from lecturekit.widgets.predicting import PredictingStepper, css_name, parse_value
