@@ -10,12 +10,11 @@ value a good action must still work and clear the message.
 """
 
 import contextlib
-import hashlib
 import logging
 import math
 
-import numpy as np
 import pytest
+from widget_helpers import fast_pictures  # noqa: F401 (autouse: pictures as digests)
 
 from lecturekit import GridMap, examples
 from lecturekit.errors import BlockedCellError, InvalidInputError, LecturekitError, NodeNotFoundError
@@ -59,42 +58,6 @@ def _make(kind):
     if kind == "animator":
         return ArmAnimator(frames=5)
     raise AssertionError(kind)
-
-
-def _fingerprint(self) -> bytes:
-    """Stands in for :meth:`PngFigure.render` here: a digest of what every artist shows.
-
-    The catalogue is about what a bad value does to the widget's state, not
-    about pixels (tests/test_widgets_*.py check the real pictures); matplotlib's
-    drawing would make it ten times slower.
-    """
-    parts = []
-    for artist in self.figure.findobj():
-        if not artist.get_visible():
-            continue
-        parts.append(type(artist).__name__)
-        if hasattr(artist, "get_text"):
-            parts.append(artist.get_text())
-        for getter in ("get_xydata", "get_offsets", "get_facecolor", "get_array", "get_paths"):
-            get = getattr(artist, getter, None)
-            if get is None:
-                continue
-            try:
-                value = get()
-                if getter == "get_paths":
-                    value = [p.vertices for p in value]
-                parts.append(repr(np.round(np.asarray(value, dtype=float), 6).tolist()))
-            except (TypeError, ValueError):
-                pass
-    return hashlib.sha1("|".join(parts).encode()).digest()
-
-
-@pytest.fixture(scope="module", autouse=True)
-def fast_pictures():
-    mp = pytest.MonkeyPatch()
-    mp.setattr(PngFigure, "render", _fingerprint)
-    yield
-    mp.undo()
 
 
 @pytest.fixture(scope="module")

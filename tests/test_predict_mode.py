@@ -24,6 +24,7 @@ import re
 
 import numpy as np
 import pytest
+from widget_helpers import SMALL, fast_pictures  # noqa: F401 (autouse: pictures as digests)
 
 from lecturekit import Graph, GridMap, examples
 from lecturekit.errors import InvalidInputError, LecturekitError
@@ -41,28 +42,11 @@ from lecturekit.search.replan.drive import drive
 from lecturekit.widgets import (
     DijkstraTableStepper,
     GridStepper,
-    PngFigure,
     ReplanStepper,
     SearchStepper,
 )
-from tests.test_bad_input_widgets import _fingerprint
 
-SMALL = """
-S....#..
-.##..#.#
-..#.....
-..#.###.
-.....#.G"""
 INF = math.inf
-
-
-@pytest.fixture(scope="module", autouse=True)
-def fast_pictures():
-    """A digest of what every artist shows stands in for the PNG (equal drawings, equal bytes)."""
-    mp = pytest.MonkeyPatch()
-    mp.setattr(PngFigure, "render", _fingerprint)
-    yield
-    mp.undo()
 
 
 # ---------------------------------------------------------------- what is on screen
