@@ -164,6 +164,18 @@ def _same_or_list(values):
 
 
 # ---------------------------------------------------------------------- index
+def _move_to(v, u, moves, p: int, last: int) -> int:
+    """The first of ``u``'s moves from ``p`` on that leads to ``v`` (``last`` if none).
+
+    A record that comes after an expansion belongs to one of its moves, in the
+    moves' order, or to none (a push after the moves); :func:`index` and
+    :func:`apply` both match records to moves with it.
+    """
+    while p < last and u + moves[p][0] != v:
+        p += 1
+    return p
+
+
 def index(raw: list, informed: bool) -> tuple[array, array, int, int]:
     """``(bounds, starts, n_events, n_bare)`` from the records alone: the event
     index and the record index where each step begins (the last entry of each:
@@ -187,8 +199,7 @@ def index(raw: list, informed: bool) -> tuple[array, array, int, int]:
         if rec.__class__ is not tuple_:  # a bare node: BFS/DFS pushed it
             bare += 1
             if moves is not None:
-                while p < last and u + moves[p][0] != rec:
-                    p += 1
+                p = _move_to(rec, u, moves, p, last)
                 if p < last:
                     p += 1
                     continue  # a move's: counted with the moves
@@ -198,9 +209,7 @@ def index(raw: list, informed: bool) -> tuple[array, array, int, int]:
         kind = rec[0]
         if moves is not None:
             if informed and kind in changes:
-                v = rec[1]
-                while p < last and u + moves[p][0] != v:
-                    p += 1
+                p = _move_to(rec[1], u, moves, p, last)
                 if p < last:
                     p += 1
                     continue  # a move's: counted with the moves
@@ -280,8 +289,7 @@ def apply(held: Held, raw: list, start: int, stop: int, nodes: Nodes, informed: 
             if moves is None:  # outside an expansion: a push from nowhere
                 g_v, parent_v, depth_v = 0.0, None, 0
             else:
-                while p < last and u + moves[p][0] != rec:
-                    p += 1
+                p = _move_to(rec, u, moves, p, last)
                 if p < last:
                     g_v = None if g_u is None else g_u + moves[p][1]
                     p += 1
@@ -299,8 +307,7 @@ def apply(held: Held, raw: list, start: int, stop: int, nodes: Nodes, informed: 
         if moves is not None:
             if informed and kind in changes:
                 v = rec[1]
-                while p < last and u + moves[p][0] != v:
-                    p += 1
+                p = _move_to(v, u, moves, p, last)
                 if p < last:  # a move's: a change through n
                     p += 1
                     m = d[v]
