@@ -116,6 +116,17 @@ class _Model:
     def g_goal(self):
         return None
 
+    def close(self, u) -> bool:
+        """``u`` is expanded: on CLOSED at this step and told to the trace; True if it is the
+        goal (the search stops there)."""
+        self.closed[u] = len(self.expanded) + 1
+        self.expanded.append(u)
+        self.trace.expand(u)
+        if u == self.goal:
+            self._stop(True)
+            return True
+        return False
+
     def explain_common(self, u, waiting):
         """The faults every search shares (``waiting``: the nodes it may expand next), or None."""
         if u not in self.adj:
@@ -171,11 +182,7 @@ class BestFirstModel(_Model):
 
     def take(self, u) -> None:
         del self.open[u]
-        self.closed[u] = len(self.expanded) + 1
-        self.expanded.append(u)
-        self.trace.expand(u)
-        if u == self.goal:
-            self._stop(True)
+        if self.close(u):
             return
         g, h = self.g, self.h
         gu = g[u]
@@ -266,11 +273,7 @@ class BreadthModel(_Model):
 
     def take(self, u) -> None:
         del self.frontier[u]
-        self.closed[u] = len(self.expanded) + 1
-        self.expanded.append(u)
-        self.trace.expand(u)
-        if u == self.goal:
-            self._stop(True)
+        if self.close(u):
             return
         du = self.depth[u] + 1
         for v, _ in self.adj[u]:
@@ -355,11 +358,7 @@ class DepthModel(_Model):
             self.seen.update(new)
             self.batches.append(new)
         self.forms = forms
-        self.closed[u] = len(self.expanded) + 1
-        self.expanded.append(u)
-        self.trace.expand(u)
-        if u == self.goal:
-            self._stop(True)
+        if self.close(u):
             return
         for v, _ in self.adj[u]:
             if v not in self.discovered:

@@ -9,7 +9,6 @@ from typing import Any
 import numpy as np
 
 from lecturekit._validate import boolean, integer
-from lecturekit.errors import InvalidInputError
 from lecturekit.plotting.style import (
     _EDGE_STYLE,
     _check_search_state,
@@ -17,6 +16,7 @@ from lecturekit.plotting.style import (
     _graph_path,
     _style_node,
     check_axes,
+    check_space,
     status_legend,
     statuses_for,
 )
@@ -30,7 +30,7 @@ def graph_layout(graph, seed: int = 1) -> dict:
     ones held fixed, so the picture is the same on every run.  ``seed`` is a
     whole number from 0 to 2**32 - 1.
     """
-    _check_graph("graph_layout", graph)
+    check_space("graph_layout", graph, "Graph")
     seed = integer("seed", seed, "give a whole number, e.g. 1", minimum=0, maximum=2**32 - 1)
     pos = {n: tuple(map(float, p)) for n, p in graph.positions.items() if n in graph}
     missing = [n for n in graph.nodes if n not in pos]
@@ -42,17 +42,6 @@ def graph_layout(graph, seed: int = 1) -> dict:
         for n in missing:
             pos[n] = (float(sp[n][0]), float(sp[n][1]))
     return pos
-
-
-def _check_graph(what: str, graph: Any) -> Any:
-    from lecturekit.graphs import Graph
-
-    if not isinstance(graph, Graph):
-        raise InvalidInputError(
-            f"{what} draws a lecturekit Graph, got {type(graph).__name__}; "
-            "for a GridMap use draw_grid"
-        )
-    return graph
 
 
 @dataclass
@@ -150,7 +139,7 @@ def draw_graph(graph, ax=None, state=None, path=None, show_h: bool = True,
         ``.nodes`` maps each node to its marker; ``.update(state, path)``
         restyles in place.
     """
-    _check_graph("draw_graph", graph)
+    check_space("draw_graph", graph, "Graph")
     ax = check_axes("ax", ax)
     state = _check_search_state(state)
     path = _graph_path(graph, path)

@@ -22,6 +22,7 @@ from lecturekit.plotting.style import (
     _state_cells,
     cell_lines,
     check_axes,
+    check_space,
     status_legend,
 )
 
@@ -34,7 +35,7 @@ def grid_rgba(grid, state=None, path: Iterable = ()) -> np.ndarray:
     >>> grid_rgba(GridMap.from_text("S#G")).shape
     (1, 3, 4)
     """
-    _check_grid("grid_rgba", grid)
+    check_space("grid_rgba", grid, "GridMap")
     state = _check_search_state(state)
     path = _cells(grid, "path", path)
     if state is not None:
@@ -142,17 +143,6 @@ class GridArtists:
         return self.status.get(tuple(cell), "unvisited")
 
 
-def _check_grid(what: str, grid: Any) -> Any:
-    from lecturekit.grids import GridMap
-
-    if not isinstance(grid, GridMap):
-        raise InvalidInputError(
-            f"{what} draws a lecturekit GridMap, got {type(grid).__name__}; "
-            "for a Graph use draw_graph"
-        )
-    return grid
-
-
 def _grid_numbers(grid: Any, numbers: Any) -> Any:
     """``numbers`` (None or an array of numbers shaped like the grid) as a float array."""
     if numbers is None:
@@ -207,7 +197,7 @@ def draw_grid(grid, ax=None, state=None, numbers=None, path=None, *, start=None,
     >>> art.numbers[(0, 0)].get_text(), art.cell_status((0, 2)), art.cell_status((1, 1))
     ('6', 'wall', 'path')
     """
-    _check_grid("draw_grid", grid)
+    check_space("draw_grid", grid, "GridMap")
     ax = check_axes("ax", ax)
     state = _check_search_state(state)
     numbers = _grid_numbers(grid, numbers)

@@ -305,3 +305,16 @@ def _font_size(size: Any) -> Any:
             f"as 'small', got {shown(size)}; e.g. fontsize=7"
         )
     return float(size)
+
+
+def check_space(what: str, space: Any, kind: str) -> Any:
+    """``space`` if it is a lecturekit ``kind`` (``"Graph"`` or ``"GridMap"``), else an
+    error that names the drawing for what it is."""
+    from lecturekit.graphs import Graph
+    from lecturekit.grids import GridMap
+
+    cls, other = {"Graph": (Graph, "for a GridMap use draw_grid"),
+                  "GridMap": (GridMap, "for a Graph use draw_graph")}[kind]
+    if not isinstance(space, cls):
+        raise InvalidInputError(f"{what} draws a lecturekit {kind}, got {type(space).__name__}; {other}")
+    return space
