@@ -199,13 +199,8 @@ def _locate(trace, i: int):
     return trace._step(k), i - bounds[k]
 
 
-class Events(Sequence):
-    """A trace's events, decoded a step at a time as they are read.
-
-    ``len``, indexing, slicing (a list) and iteration as for a list; a step
-    read recently is kept decoded, so reading a step's events one by one
-    decodes it once.
-    """
+class _PerEvent(Sequence):
+    """One value for each event of a trace, read off the decoded step that holds it."""
 
     __slots__ = ("_trace",)
 
@@ -215,15 +210,32 @@ class Events(Sequence):
     def __len__(self) -> int:
         return self._trace._count()
 
+    def _at(self, i):
+        step, at = _locate(self._trace, _event_index(i, len(self)))
+        return self._of(step, at)
+
+
+class Events(_PerEvent):
+    """A trace's events, decoded a step at a time as they are read.
+
+    ``len``, indexing, slicing (a list) and iteration as for a list; a step
+    read recently is kept decoded, so reading a step's events one by one
+    decodes it once.
+    """
+
+    __slots__ = ()
+
+    @staticmethod
+    def _of(step, at: int):
+        return step.events[at]
+
     def __getitem__(self, i):
-        n = len(self)
         if isinstance(i, slice):
-            start, stop, stride = i.indices(n)
+            start, stop, stride = i.indices(len(self))
             if stride != 1 or stop - start <= 64:
                 return [self[j] for j in range(start, stop, stride)]
             return self._trace._events_between(start, stop)
-        step, at = _locate(self._trace, _event_index(i, n))
-        return step.events[at]
+        return self._at(i)
 
     def __iter__(self):
         for step in self._trace._walk(0, self._trace.n_steps + 1):
@@ -243,19 +255,16 @@ class Events(Sequence):
         return f"<{len(self)} events of a {self._trace.algorithm} trace>"
 
 
-class Sources(Sequence):
+class Sources(_PerEvent):
     """For each event, the index of the record it came from (a keep: the record before it)."""
 
-    __slots__ = ("_trace",)
+    __slots__ = ()
 
-    def __init__(self, trace) -> None:
-        self._trace = trace
-
-    def __len__(self) -> int:
-        return self._trace._count()
+    @staticmethod
+    def _of(step, at: int):
+        return step.sources[at]
 
     def __getitem__(self, i):
         if isinstance(i, slice):
             return [self[j] for j in range(*i.indices(len(self)))]
-        step, at = _locate(self._trace, _event_index(i, len(self)))
-        return step.sources[at]
+        return self._at(i)
